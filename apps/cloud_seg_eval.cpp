@@ -18,7 +18,6 @@
 #include <pcl/io/pcd_io.h>
 #include <pcl/point_types.h>
 
-#include <cstring>
 #include <filesystem>
 
 namespace fs = std::filesystem;
@@ -104,26 +103,17 @@ main (int argc, char** argv)
     printHelp (argv[0]);
     return argc < 2 ? 1 : 0;
   }
-  std::string ids_text, csv_path;
-  pcl::console::parse_argument (argc, argv, "--ids", ids_text);
-  pcl::console::parse_argument (argc, argv, "--csv", csv_path);
-  const bool per_model = pcl::console::find_switch (argc, argv, "--per-model");
-  std::vector<std::string> positional;
-  for (int i = 1; i < argc; ++i)
+  seg_eval::CommandLine line;
+  std::vector<int> ids;
+  std::string error;
+  if (!seg_eval::parseCommandLine (argc, argv, {"--ids", "--csv"}, {"--per-model"}, line, error))
   {
-    if (!std::strcmp (argv[i], "--ids") || !std::strcmp (argv[i], "--csv"))
-      ++i;
-    else if (argv[i][0] == '-' && argv[i][1] != '\0')
-    {
-      if (std::strcmp (argv[i], "--per-model"))
-      {
-        print_error ("Error: unknown option %s (see -h)\n", argv[i]);
-        return 1;
-      }
-    }
-    else
-      positional.push_back (argv[i]);
+    print_error ("Error: %s\n", error.c_str ());
+    return 1;
   }
+  const std::string csv_path = line.value ("--csv");
+  const bool per_model = line.has ("--per-model");
+  const std::vector<std::string>& positional = line.positional;
   if (positional.size () != 4)
   {
     print_error ("Error: expected OFF_DIR HUMAN_SEG_DIR SAMPLE_DIR PRED_DIR (see -h)\n");
@@ -137,14 +127,9 @@ main (int argc, char** argv)
     }
   const std::string off_dir = positional[0], human_dir = positional[1];
   const std::string sample_dir = positional[2], pred_dir = positional[3];
-
-  std::vector<int> ids;
-  std::string error;
-  if (!ids_text.empty () ? !seg_eval::parseIds (ids_text, ids, error)
-                         : (ids = seg_eval::listIds (sample_dir, ".faces")).empty ())
+  if (!seg_eval::selectIds (line.value ("--ids"), sample_dir, ".faces", ids, error))
   {
-    print_error ("Error: %s\n", ids_text.empty () ? ("no <id>.faces in " + sample_dir).c_str ()
-                                                   : ("--ids: " + error).c_str ());
+    print_error ("Error: %s\n", error.c_str ());
     return 1;
   }
 

@@ -17,7 +17,6 @@
 #include <pcl/console/time.h>
 
 #include <cstdio>
-#include <cstring>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -85,28 +84,19 @@ main (int argc, char** argv)
     printHelp (argv[0]);
     return argc < 2 ? 1 : 0;
   }
-  std::string ids_text, csv_path;
-  pcl::console::parse_argument (argc, argv, "--ids", ids_text);
-  pcl::console::parse_argument (argc, argv, "--csv", csv_path);
-  const bool human_vs_human = pcl::console::find_switch (argc, argv, "--human-vs-human");
-  const bool per_model = pcl::console::find_switch (argc, argv, "--per-model");
-
-  std::vector<std::string> positional;
-  for (int i = 1; i < argc; ++i)
+  seg_eval::CommandLine line;
+  std::vector<int> ids;
+  std::string error;
+  if (!seg_eval::parseCommandLine (argc, argv, {"--ids", "--csv"},
+                                   {"--human-vs-human", "--per-model"}, line, error))
   {
-    if (!std::strcmp (argv[i], "--ids") || !std::strcmp (argv[i], "--csv"))
-      ++i;
-    else if (argv[i][0] == '-' && argv[i][1] != '\0')
-    {
-      if (std::strcmp (argv[i], "--human-vs-human") && std::strcmp (argv[i], "--per-model"))
-      {
-        print_error ("Error: unknown option %s (see -h)\n", argv[i]);
-        return 1;
-      }
-    }
-    else
-      positional.push_back (argv[i]);
+    print_error ("Error: %s\n", error.c_str ());
+    return 1;
   }
+  const std::string csv_path = line.value ("--csv");
+  const bool human_vs_human = line.has ("--human-vs-human");
+  const bool per_model = line.has ("--per-model");
+  const std::vector<std::string>& positional = line.positional;
   const std::size_t expected = human_vs_human ? 2 : 3;
   if (positional.size () != expected)
   {
@@ -123,22 +113,9 @@ main (int argc, char** argv)
       print_error ("Error: %s is not a directory\n", d.c_str ());
       return 1;
     }
-
-  std::vector<int> ids;
-  if (!ids_text.empty ())
+  if (!seg_eval::selectIds (line.value ("--ids"), off_dir, ".off", ids, error))
   {
-    std::string error;
-    if (!seg_eval::parseIds (ids_text, ids, error))
-    {
-      print_error ("Error: --ids: %s\n", error.c_str ());
-      return 1;
-    }
-  }
-  else
-    ids = seg_eval::listIds (off_dir, ".off");
-  if (ids.empty ())
-  {
-    print_error ("Error: no models (<id>.off) in %s\n", off_dir.c_str ());
+    print_error ("Error: %s\n", error.c_str ());
     return 1;
   }
 
@@ -157,7 +134,6 @@ main (int argc, char** argv)
       continue;
     }
     pcl::mesh_decomp::TriangleMesh mesh;
-    std::string error;
     const std::string off_path = (fs::path (off_dir) / (name + ".off")).string ();
     if (!pcl::mesh_decomp::readOff (off_path, mesh, error) || mesh.numFaces () == 0)
     {

@@ -17,7 +17,6 @@
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
 
-#include <cstring>
 #include <filesystem>
 
 namespace fs = std::filesystem;
@@ -52,24 +51,16 @@ main (int argc, char** argv)
     return argc < 2 ? 1 : 0;
   }
   int points = 10000, seed = 1;
-  std::string ids_text;
+  seg_eval::CommandLine line;
+  std::string error;
+  if (!seg_eval::parseCommandLine (argc, argv, {"--points", "--seed", "--ids"}, {}, line, error))
+  {
+    print_error ("Error: %s\n", error.c_str ());
+    return 1;
+  }
   pcl::console::parse_argument (argc, argv, "--points", points);
   pcl::console::parse_argument (argc, argv, "--seed", seed);
-  pcl::console::parse_argument (argc, argv, "--ids", ids_text);
-  std::vector<std::string> positional;
-  for (int i = 1; i < argc; ++i)
-  {
-    if (!std::strcmp (argv[i], "--points") || !std::strcmp (argv[i], "--seed") ||
-        !std::strcmp (argv[i], "--ids"))
-      ++i;
-    else if (argv[i][0] == '-' && argv[i][1] != '\0')
-    {
-      print_error ("Error: unknown option %s (see -h)\n", argv[i]);
-      return 1;
-    }
-    else
-      positional.push_back (argv[i]);
-  }
+  const std::vector<std::string>& positional = line.positional;
   if (positional.size () != 2)
   {
     print_error ("Error: expected OFF_DIR OUT_DIR (see -h)\n");
@@ -94,12 +85,9 @@ main (int argc, char** argv)
     return 1;
   }
   std::vector<int> ids;
-  std::string error;
-  if (!ids_text.empty () ? !seg_eval::parseIds (ids_text, ids, error)
-                         : (ids = seg_eval::listIds (off_dir, ".off")).empty ())
+  if (!seg_eval::selectIds (line.value ("--ids"), off_dir, ".off", ids, error))
   {
-    print_error ("Error: %s\n", ids_text.empty () ? ("no <id>.off in " + off_dir).c_str ()
-                                                   : ("--ids: " + error).c_str ());
+    print_error ("Error: %s\n", error.c_str ());
     return 1;
   }
 

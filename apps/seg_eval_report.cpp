@@ -159,6 +159,72 @@ parseIds (const std::string& text, std::vector<int>& ids, std::string& error)
   return true;
 }
 
+std::string
+CommandLine::value (const std::string& name, const std::string& fallback) const
+{
+  for (const auto& nv : values)
+    if (nv.first == name)
+      return nv.second;
+  return fallback;
+}
+
+bool
+CommandLine::has (const std::string& name) const
+{
+  return std::find (switches.begin (), switches.end (), name) != switches.end ();
+}
+
+bool
+parseCommandLine (int argc, char** argv, const std::vector<std::string>& value_options,
+                  const std::vector<std::string>& switch_options, CommandLine& line,
+                  std::string& error)
+{
+  line = CommandLine ();
+  const auto known = [] (const std::vector<std::string>& list, const char* arg) {
+    return std::find (list.begin (), list.end (), arg) != list.end ();
+  };
+  for (int i = 1; i < argc; ++i)
+  {
+    const char* arg = argv[i];
+    if (known (value_options, arg))
+    {
+      if (i + 1 >= argc)
+      {
+        error = std::string ("option ") + arg + " needs a value";
+        return false;
+      }
+      line.values.emplace_back (arg, argv[++i]);
+    }
+    else if (known (switch_options, arg))
+      line.switches.emplace_back (arg);
+    else if (arg[0] == '-' && arg[1] != '\0')
+    {
+      error = std::string ("unknown option ") + arg + " (see -h)";
+      return false;
+    }
+    else
+      line.positional.emplace_back (arg);
+  }
+  return true;
+}
+
+bool
+selectIds (const std::string& ids_text, const std::string& dir, const std::string& extension,
+           std::vector<int>& ids, std::string& error)
+{
+  if (!ids_text.empty ())
+  {
+    if (parseIds (ids_text, ids, error))
+      return true;
+    error = "--ids: " + error;
+    return false;
+  }
+  ids = listIds (dir, extension);
+  if (ids.empty ())
+    error = "no models (<id>" + extension + ") in " + dir;
+  return !ids.empty ();
+}
+
 std::vector<int>
 listIds (const std::string& dir, const std::string& extension)
 {

@@ -7,6 +7,7 @@
 #pragma once
 
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace seg_eval
@@ -28,6 +29,32 @@ listIds (const std::string& dir, const std::string& extension);
 /** \brief The human segmentations DIR/<id>/<id>_*.seg, sorted by their number. */
 std::vector<std::string>
 humanSegmentationFiles (const std::string& dir, int id);
+
+/** \brief The command line of the benchmark apps: positional arguments, options that take a
+  * value (e.g. "--ids") and switches (e.g. "--per-model"). */
+struct CommandLine
+{
+  std::vector<std::string> positional;
+  std::vector<std::pair<std::string, std::string>> values;
+  std::vector<std::string> switches;
+
+  /** \brief The value given to option name, or fallback when it is absent. */
+  std::string value (const std::string& name, const std::string& fallback = "") const;
+  bool has (const std::string& name) const;
+};
+
+/** \brief Split argv into a CommandLine, knowing which options take a value.
+  * \return false with error set on an unknown option or an option missing its value */
+bool
+parseCommandLine (int argc, char** argv, const std::vector<std::string>& value_options,
+                  const std::vector<std::string>& switch_options, CommandLine& line,
+                  std::string& error);
+
+/** \brief Model ids: from ids_text ("1,2,5-9") when given, else the files DIR/<id><extension>.
+  * \return false with error set on a malformed list or when there are no models */
+bool
+selectIds (const std::string& ids_text, const std::string& dir, const std::string& extension,
+           std::vector<int>& ids, std::string& error);
 
 bool
 isDirectory (const std::string& path);
