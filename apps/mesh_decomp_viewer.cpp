@@ -294,15 +294,7 @@ main (int argc, char** argv)
   viewer.setShowFPS (false);
   viewer::fitCamera (viewer, mesh->vertices);
   if (!screenshot.empty ())
-  {
-    if (!viewer::saveScreenshot (viewer, screenshot))
-    {
-      print_error ("Error: could not write %s\n", screenshot.c_str ());
-      return 1;
-    }
-    print_info ("wrote %s\n", screenshot.c_str ());
-    return 0;
-  }
+    return viewer::saveScreenshot (viewer, screenshot) ? 0 : 1;
   viewer.registerKeyboardCallback ([&app] (const pcl::visualization::KeyboardEvent& e) { app.onKey (e); });
   viewer.spin ();
   return 0;

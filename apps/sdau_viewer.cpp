@@ -328,15 +328,7 @@ main (int argc, char** argv)
     points.emplace_back (p.x, p.y, p.z);
   viewer::fitCamera (viewer, points);
   if (!screenshot.empty ())
-  {
-    if (!viewer::saveScreenshot (viewer, screenshot))
-    {
-      print_error ("Error: could not write %s\n", screenshot.c_str ());
-      return 1;
-    }
-    print_info ("wrote %s\n", screenshot.c_str ());
-    return 0;
-  }
+    return viewer::saveScreenshot (viewer, screenshot) ? 0 : 1;
   viewer.registerKeyboardCallback ([&app] (const pcl::visualization::KeyboardEvent& e) { app.onKey (e); });
   viewer.registerPointPickingCallback ([&app] (const pcl::visualization::PointPickingEvent& e) { app.onPick (e); });
   viewer.spin ();

@@ -3,6 +3,7 @@
  */
 #include "viewer_support.h"
 
+#include <pcl/console/print.h>
 #include <pcl/decomp/part_colors.h>
 
 #include <vtkCellArray.h>
@@ -183,6 +184,12 @@ saveScreenshot (pcl::visualization::PCLVisualizer& viewer, const std::string& pa
   writer->SetInputConnection (grab->GetOutputPort ());
   writer->Write ();
   std::error_code ec;
-  return std::filesystem::exists (path, ec) && std::filesystem::file_size (path, ec) > 0;
+  if (!std::filesystem::exists (path, ec) || std::filesystem::file_size (path, ec) == 0)
+  {
+    pcl::console::print_error ("Error: could not write %s\n", path.c_str ());
+    return false;
+  }
+  pcl::console::print_info ("wrote %s\n", path.c_str ());
+  return true;
 }
 } // namespace viewer

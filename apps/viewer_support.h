@@ -51,7 +51,8 @@ showKeys (pcl::visualization::PCLVisualizer& viewer, const std::string& text);
 void
 fitCamera (pcl::visualization::PCLVisualizer& viewer, const std::vector<Eigen::Vector3d>& points);
 
-/** \brief Render once with the current camera, save a PNG, return success. */
+/** \brief Render once with the current camera, save a PNG, say so (or print the error),
+  * return success. */
 bool
 saveScreenshot (pcl::visualization::PCLVisualizer& viewer, const std::string& path);
 } // namespace viewer
