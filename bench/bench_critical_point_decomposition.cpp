@@ -71,14 +71,5 @@ main (int argc, char** argv)
   }
   pcl::console::setVerbosityLevel (pcl::console::L_ERROR);
   const int repeats = argc > 2 ? std::max (1, std::atoi (argv[2])) : 5;
-  const auto sized = bench::offMeshesBySize (argv[1]);
-  if (sized.empty ())
-  {
-    std::fprintf (stderr, "Error: no readable .off files in %s\n", argv[1]);
-    return 1;
-  }
-  benchOne ("median", sized[sized.size () / 2].second, repeats);
-  benchOne ("largest", sized.back ().second, repeats);
-  std::printf ("meshes=%zu peak_rss=%.1f MB\n", sized.size (), bench::peakRssMb ());
-  return 0;
+  return bench::benchMedianAndLargest (argv[1], repeats, benchOne);
 }

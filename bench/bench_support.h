@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <ctime>
 #include <filesystem>
 #include <functional>
@@ -76,4 +77,23 @@ offMeshesBySize (const std::filesystem::path& dir)
   std::sort (sized.begin (), sized.end ());
   return sized;
 }
+/** \brief Run bench_one ("median" | "largest", mesh path, repeats) on the median and the
+  * largest OFF mesh of dir, then print the count and the peak memory.
+  * \return the process exit code: 1 when dir holds no readable mesh */
+inline int
+benchMedianAndLargest (const std::filesystem::path& dir, int repeats,
+                       const std::function<void (const char*, const std::filesystem::path&, int)>& bench_one)
+{
+  const auto sized = offMeshesBySize (dir);
+  if (sized.empty ())
+  {
+    std::fprintf (stderr, "Error: no readable .off files in %s\n", dir.string ().c_str ());
+    return 1;
+  }
+  bench_one ("median", sized[sized.size () / 2].second, repeats);
+  bench_one ("largest", sized.back ().second, repeats);
+  std::printf ("meshes=%zu peak_rss=%.1f MB\n", sized.size (), peakRssMb ());
+  return 0;
+}
+
 } // namespace bench
