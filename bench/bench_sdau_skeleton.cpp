@@ -4,6 +4,9 @@
  * bench_sdau_skeleton: time of SDAUSkeletonExtraction (skeleton and semantic graph) on a
  * labelled humanoid of capsules, by stage. Prints figures; not a test.
  *   bench_sdau_skeleton [POINTS=100000] [REPEATS=3]
+ * Two cases: from the labelled cloud alone (kNN graph, normals and markers computed), and
+ * after a segmentation (graph, normals and markers given, as pcl_sdau_segment --skeleton
+ * does). For each, the run of least processor time is printed with its stage times.
  */
 #include "../tests/pcl_sdau/cloud_fixtures.h"
 
@@ -30,12 +33,21 @@ sampleHumanoid (std::size_t n, pcl::PointCloud<pcl::PointXYZ>& cloud, std::vecto
 }
 
 void
-print (const char* what, const pcl::SDAUSkeletonTimings& t, double cpu_ms)
+printStages (const char* clock, const pcl::SDAUSkeletonTimings& t)
 {
-  std::printf ("%-31s CPU %7.1f ms, wall %7.1f ms | wall by stage: knn %.1f normals %.1f markers %.1f centrality %.1f paths %.1f "
-               "contraction %.1f smoothing %.1f simplification %.1f loops %.1f graph %.1f\n",
-               what, cpu_ms, t.total, t.knn, t.normals, t.markers, t.centrality, t.paths, t.contraction,
-               t.smoothing, t.simplification, t.loops, t.graph);
+  std::printf ("  %s by stage (ms): knn %.1f  normals %.1f  markers %.1f  centrality %.1f  paths %.1f  "
+               "contraction %.1f  smoothing %.1f  simplification %.1f  loops %.1f  graph %.1f\n",
+               clock, t.knn, t.normals, t.markers, t.centrality, t.paths, t.contraction, t.smoothing,
+               t.simplification, t.loops, t.graph);
+}
+
+void
+print (const char* what, const pcl::SDAUSkeletonTimings& wall, const pcl::SDAUSkeletonTimings& cpu,
+       double cpu_ms)
+{
+  std::printf ("%-31s CPU %7.1f ms (whole compute ()), wall %7.1f ms\n", what, cpu_ms, wall.total);
+  printStages ("CPU ", cpu);
+  printStages ("wall", wall);
 }
 } // namespace
 
@@ -52,8 +64,7 @@ main (int argc, char** argv)
   // Everything from the labelled cloud alone.
   // CPU time is reported next to wall time: on a shared machine the wall time of a run
   // includes the time other processes hold the cores.
-  pcl::SDAUSkeletonTimings best_full, best_reuse;
-  best_full.total = best_reuse.total = 1e300;
+  pcl::SDAUSkeletonTimings best_full, best_reuse, cpu_best_full, cpu_best_reuse;
   double cpu_full = 1e300, cpu_reuse = 1e300;
   auto cpuMs = [] (std::clock_t since) {
     return 1000.0 * static_cast<double> (std::clock () - since) / CLOCKS_PER_SEC;
@@ -66,11 +77,15 @@ main (int argc, char** argv)
     const std::clock_t start = std::clock ();
     if (!full.compute ())
       return 1;
-    cpu_full = std::min (cpu_full, cpuMs (start));
-    if (full.getTimings ().total < best_full.total)
+    const double cpu = cpuMs (start);
+    if (cpu < cpu_full)
+    {
+      cpu_full = cpu;
       best_full = full.getTimings ();
+      cpu_best_full = full.getCpuTimings ();
+    }
   }
-  print ("from the cloud alone:", best_full, cpu_full);
+  print ("from the cloud alone:", best_full, cpu_best_full, cpu_full);
 
   // After a segmentation, which has the kNN graph, oriented normals and markers already.
   pcl::PointCloud<pcl::Normal>::Ptr normals (new pcl::PointCloud<pcl::Normal> (full.getNormals ()));
@@ -85,14 +100,19 @@ main (int argc, char** argv)
     const std::clock_t start = std::clock ();
     if (!x.compute ())
       return 1;
-    cpu_reuse = std::min (cpu_reuse, cpuMs (start));
-    if (x.getTimings ().total < best_reuse.total)
+    const double cpu = cpuMs (start);
+    if (cpu < cpu_reuse)
+    {
+      cpu_reuse = cpu;
       best_reuse = x.getTimings ();
+      cpu_best_reuse = x.getCpuTimings ();
+    }
   }
-  print ("graph, normals, markers given:", best_reuse, cpu_reuse);
+  print ("graph, normals, markers given:", best_reuse, cpu_best_reuse, cpu_reuse);
   const auto& g = full.getSemanticGraph ();
-  std::printf ("graph: %zu nodes, %zu edges, %zu loops; skeleton %zu nodes, simplified %zu\n",
+  std::printf ("graph: %zu nodes, %zu edges, %zu loops; skeleton %zu nodes, simplified %zu; "
+               "core point %d\n",
                g.nodes.size (), g.edges.size (), g.loops.size (), full.getSmoothedSkeleton ().size (),
-               full.getSimplifiedSkeleton ().size ());
+               full.getSimplifiedSkeleton ().size (), static_cast<int> (full.getCorePoint ()));
   return 0;
 }

@@ -18,6 +18,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <limits>
 
 namespace pcl
@@ -26,20 +27,28 @@ namespace sdau
 {
 namespace
 {
+/** Wall and processor time since the last lap, in milliseconds. */
 class Lap
 {
 public:
+  explicit Lap (double& cpu_ms) : cpu_ms_ (cpu_ms) {}
+
   double
   operator() ()
   {
     const auto now = std::chrono::steady_clock::now ();
+    const std::clock_t cpu = std::clock ();
     const double ms = std::chrono::duration<double, std::milli> (now - last_).count ();
+    cpu_ms_ = 1000.0 * static_cast<double> (cpu - last_cpu_) / CLOCKS_PER_SEC;
     last_ = now;
+    last_cpu_ = cpu;
     return ms;
   }
 
 private:
+  double& cpu_ms_;
   std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now ();
+  std::clock_t last_cpu_ = std::clock ();
 };
 } // namespace
 
@@ -63,7 +72,9 @@ runSkeletonPipeline (const pcl::PointCloud<pcl::PointXYZ>::ConstPtr& points_ptr,
   }
   const pcl::PointCloud<pcl::PointXYZ>& points = *points_ptr;
   const std::size_t n = points.size ();
-  Lap lap;
+  double cpu_lap = 0.0;
+  Lap lap (cpu_lap);
+  const std::clock_t start_cpu = std::clock ();
 
   // Normals: only the path points need them, but the outward orientation is global.
   if (input_normals)
@@ -85,6 +96,7 @@ runSkeletonPipeline (const pcl::PointCloud<pcl::PointXYZ>::ConstPtr& points_ptr,
     }
     orientNormalsOutward (points, graph, res.normals);
     res.timings.normals = lap ();
+  res.cpu_timings.normals = cpu_lap;
   }
 
   // Markers.
@@ -96,6 +108,7 @@ runSkeletonPipeline (const pcl::PointCloud<pcl::PointXYZ>::ConstPtr& points_ptr,
     res.markers = findGeodesicExtremities (graph, par.extremity_sources, par.extremity_persistence,
                                            std::max<std::size_t> (10, n / 100), field);
     res.timings.markers = lap ();
+  res.cpu_timings.markers = cpu_lap;
   }
   for (const auto m : res.markers)
     if (m < 0 || static_cast<std::size_t> (m) >= n)
@@ -110,6 +123,7 @@ runSkeletonPipeline (const pcl::PointCloud<pcl::PointXYZ>::ConstPtr& points_ptr,
                                        &res.centrality_sources);
   res.core_point = findCorePoint (graph, res.centrality);
   res.timings.centrality = lap ();
+  res.cpu_timings.centrality = cpu_lap;
   if (res.core_point < 0)
   {
     PCL_ERROR ("%s no core point (empty graph)\n", where);
@@ -123,6 +137,7 @@ runSkeletonPipeline (const pcl::PointCloud<pcl::PointXYZ>::ConstPtr& points_ptr,
   res.core_distance = from_core.distances ();
   res.initial = buildInitialSkeleton (points, from_core, res.markers, labels);
   res.timings.paths = lap ();
+  res.cpu_timings.paths = cpu_lap;
 
   // 3. Contraction.
   res.contracted = res.initial;
@@ -146,13 +161,16 @@ runSkeletonPipeline (const pcl::PointCloud<pcl::PointXYZ>::ConstPtr& points_ptr,
     }
   }
   res.timings.contraction = lap ();
+  res.cpu_timings.contraction = cpu_lap;
 
   // 4-5. Smoothing and simplification.
   res.smoothed = res.contracted;
   smoothSkeleton (par.smoothing_angle, par.smoothing_passes, res.smoothed);
   res.timings.smoothing = lap ();
+  res.cpu_timings.smoothing = cpu_lap;
   res.simplified = simplifySkeleton (res.smoothed, par.min_label_run);
   res.timings.simplification = lap ();
+  res.cpu_timings.simplification = cpu_lap;
 
   // 7. Loops on the level sets of the distance from O.
   if (par.find_loops)
@@ -186,13 +204,16 @@ runSkeletonPipeline (const pcl::PointCloud<pcl::PointXYZ>::ConstPtr& points_ptr,
                                par.min_loop_piece, par.min_loop_span);
   }
   res.timings.loops = lap ();
+  res.cpu_timings.loops = cpu_lap;
 
   // 6. Semantic graph.
   res.graph = buildSemanticGraph (points, graph, labels, res.simplified, res.markers,
                                   res.core_point, res.loops, par.graph);
   res.timings.graph = lap ();
+  res.cpu_timings.graph = cpu_lap;
   res.timings.total =
       std::chrono::duration<double, std::milli> (std::chrono::steady_clock::now () - start).count ();
+  res.cpu_timings.total = 1000.0 * static_cast<double> (std::clock () - start_cpu) / CLOCKS_PER_SEC;
   return true;
 }
 

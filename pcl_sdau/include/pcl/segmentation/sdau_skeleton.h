@@ -264,8 +264,14 @@ public:
   const pcl::Indices&
   getProcessedIndices () const { return processed_; }
 
+  /** \brief Wall-clock time of each stage of the last compute (). */
   const SDAUSkeletonTimings&
   getTimings () const { return res_.timings; }
+
+  /** \brief Processor time of each stage of the last compute () (the honest figure on a
+    * loaded machine; the pipeline is single-threaded). */
+  const SDAUSkeletonTimings&
+  getCpuTimings () const { return res_.cpu_timings; }
 
 protected:
   using pcl::PCLBase<PointT>::input_;

@@ -12,6 +12,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <ctime>
 
 template <typename PointT>
 void
@@ -125,6 +126,7 @@ pcl::SDAUSkeletonExtraction<PointT>::compute ()
   }
 
   const auto start = std::chrono::steady_clock::now ();
+  const std::clock_t start_cpu = std::clock ();
   if (input_graph_.numNodes () > 0)
   {
     if (input_graph_.numNodes () != n || !(input_spacing_ > 0.0))
@@ -168,6 +170,7 @@ pcl::SDAUSkeletonExtraction<PointT>::compute ()
   }
   const double knn_ms =
       std::chrono::duration<double, std::milli> (std::chrono::steady_clock::now () - start).count ();
+  const double knn_cpu_ms = 1000.0 * static_cast<double> (std::clock () - start_cpu) / CLOCKS_PER_SEC;
 
   Normals work_normals;
   if (input_normals_)
@@ -182,6 +185,8 @@ pcl::SDAUSkeletonExtraction<PointT>::compute ()
     return fail ();
   res_.timings.knn = knn_ms;
   res_.timings.total += knn_ms;
+  res_.cpu_timings.knn = knn_cpu_ms;
+  res_.cpu_timings.total += knn_cpu_ms;
 
   // Point references back to the input cloud.
   auto toInput = [&] (pcl::index_t v) { return v >= 0 ? processed_[v] : v; };

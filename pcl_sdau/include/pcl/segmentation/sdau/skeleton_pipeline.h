@@ -14,7 +14,8 @@
 
 namespace pcl
 {
-/** \brief Time spent in each stage of SDAUSkeletonExtraction::compute, in milliseconds. */
+/** \brief Time spent in each stage of SDAUSkeletonExtraction::compute, in milliseconds (wall
+  * clock, or processor time of the process for SDAUSkeletonExtraction::getCpuTimings ()). */
 struct SDAUSkeletonTimings
 {
   double knn = 0.0;          ///< kNN search and graph (0 when a graph was given)
@@ -68,6 +69,9 @@ struct SkeletonResults
   std::vector<ReebLoop> loops;
   SemanticGraph graph;
   SDAUSkeletonTimings timings;
+  /** The same stages in processor time (std::clock): on a shared machine the wall time also
+    * counts the time other processes hold the cores. */
+  SDAUSkeletonTimings cpu_timings;
 };
 
 /** \brief Steps 1 to 7 on finite points with their kNN graph.
