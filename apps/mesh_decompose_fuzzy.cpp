@@ -43,6 +43,12 @@ printOptions ()
   print_info ("  --min-area F            merge parts below F x component area (default %g)\n", d.getMinPatchArea ());
   print_info ("  --min-faces N           do not split patches with fewer faces (default %d)\n",
               d.getMinPatchFaces ());
+  print_info ("  --simplify N            decompose a decimated copy of about N faces when the mesh\n"
+              "                          has more, then project and recut; 0 off (default %d)\n",
+              d.getSimplificationTarget ());
+  print_info ("  --band B                refinement band half width, in simplified mean edge\n"
+              "                          lengths; 0 keeps the projected labels (default %g)\n",
+              d.getRefinementBand ());
   print_info ("  --level L               write the labels of tree level L, -1 leaves (default -1)\n");
 }
 
@@ -56,6 +62,12 @@ run (int argc, char** argv, const std::shared_ptr<const pcl::mesh_decomp::Triang
   double spread = d.getMinDihedralSpread (), concavity = d.getMinBoundaryConcavity (), area = d.getMinPatchArea ();
   int max_k = d.getMaxPatchesPerLevel (), iterations = d.getMaxIterations (), samples = d.getAverageDistanceSamples ();
   int depth = d.getMaxDepth (), faces = d.getMinPatchFaces (), level = -1;
+  int simplify = d.getSimplificationTarget ();
+  double band = d.getRefinementBand ();
+  pcl::console::parse_argument (argc, argv, "--simplify", simplify);
+  pcl::console::parse_argument (argc, argv, "--band", band);
+  d.setSimplificationTarget (simplify);
+  d.setRefinementBand (band);
   pcl::console::parse_argument (argc, argv, "--delta", delta);
   pcl::console::parse_argument (argc, argv, "--eta", eta);
   pcl::console::parse_argument (argc, argv, "--epsilon", epsilon);
@@ -99,6 +111,11 @@ run (int argc, char** argv, const std::shared_ptr<const pcl::mesh_decomp::Triang
   std::snprintf (line, sizeof (line), "tree %zu nodes, depth %d, %zu Dijkstra runs", d.getHierarchy ().size (),
                  d.getHierarchy ().maxDepth (), d.getDijkstraRuns ());
   report = line;
+  if (const auto coarse = d.getSimplifiedMesh ())
+  {
+    std::snprintf (line, sizeof (line), ", decomposed at %zu faces", coarse->numFaces ());
+    report += line;
+  }
   return true;
 }
 

@@ -8,3 +8,6 @@ shape_decomp_app(bench_sdau_skeleton SOURCES bench_sdau_skeleton.cpp DEPENDS pcl
 # Control skeleton, skinning and posing on labelled meshes (issue 6).
 shape_decomp_app(bench_control_skeleton SOURCES bench_control_skeleton.cpp DEPENDS pcl_mesh_decomp pcl_decomp_common pcl_common)
 target_compile_definitions(bench_control_skeleton PRIVATE SHAPE_DECOMP_SAMPLES_DIR="${PROJECT_SOURCE_DIR}/samples")
+# Fuzzy cuts on large meshes, direct and multi-resolution (issue 5, point 8).
+shape_decomp_app(bench_fuzzy_large SOURCES bench_fuzzy_large.cpp DEPENDS pcl_mesh_decomp pcl_decomp_common pcl_common)
+target_compile_definitions(bench_fuzzy_large PRIVATE SHAPE_DECOMP_PSB_DIR="${PROJECT_SOURCE_DIR}/../shared/psb")

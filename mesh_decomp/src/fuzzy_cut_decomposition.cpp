@@ -52,6 +52,7 @@ void
 FuzzyCutDecomposition::setInputMesh (const TriangleMeshConstPtr& mesh)
 {
   mesh_ = mesh;
+  multires_.reset ();
   topology_.reset ();
   geometry_.reset ();
   dual_.reset ();
@@ -145,8 +146,13 @@ FuzzyCutDecomposition::segment (std::vector<pcl::PointIndices>& parts)
       !checkParameter (min_dihedral_spread_ >= 0.0, "minimum dihedral spread must be >= 0") ||
       !checkParameter (min_boundary_concavity_ >= 0.0, "minimum boundary concavity must be >= 0") ||
       !checkParameter (min_patch_area_ >= 0.0 && min_patch_area_ < 1.0, "minimum patch area must be in [0, 1)") ||
-      !checkParameter (min_patch_faces_ >= 1, "minimum patch faces must be >= 1"))
+      !checkParameter (min_patch_faces_ >= 1, "minimum patch faces must be >= 1") ||
+      !checkParameter (simplification_target_ == 0 || simplification_target_ >= 100,
+                       "simplification target must be 0 or >= 100") ||
+      !checkParameter (refinement_band_ >= 0.0, "refinement band must be >= 0"))
     return false;
+  if (simplification_target_ > 0 && mesh_->numFaces () > static_cast<std::size_t> (simplification_target_))
+    return segmentMultiResolution (parts);
   prepare ();
 
   const std::size_t num_faces = mesh_->numFaces ();

@@ -47,9 +47,9 @@ class DualGraphDistance;
   * split, each O(n log n); the whole hierarchy costs a few such sweeps per level. Memory is
   * O(m) for the graphs plus O(n) per cached source of the patch being split.
   *
-  * Not done: the paper's multi-resolution scheme (section 5: decompose a simplified mesh,
-  * project, refine the cuts on the input). It is not needed for speed here (51k faces in
-  * under 1 s), so the whole decomposition runs on the input mesh.
+  * Large meshes (section 5 of the paper, setSimplificationTarget): decompose a quadric-
+  * decimated copy, project the labels through the closest simplified face, recut inside a
+  * band around the projected boundaries (fuzzy_cut_multiresolution.cpp).
   *
   * Input faces are kept in order; degenerate, duplicate and non-manifold faces are reported
   * with PCL_WARN and still labelled. The result is deterministic.
@@ -169,6 +169,25 @@ public:
   void setMinPatchFaces (int n) { min_patch_faces_ = n; }
   int getMinPatchFaces () const { return min_patch_faces_; }
 
+  /** \brief Multi-resolution (Katz-Tal section 5): a mesh with more faces than this is
+    * decomposed on a quadric-decimated copy of about this many faces (each connected
+    * component decimated on its own); the labels are carried to the input faces through the
+    * closest simplified face of the same component, and the cuts are recomputed on the input
+    * inside a band around the carried boundaries. Every result (labels, hierarchy faces,
+    * representatives, fuzzy regions) is then on the input mesh. 0 disables; >= 100 otherwise.
+    * Default 0 (off): the direct decomposition is fast enough on the benchmark meshes. */
+  void setSimplificationTarget (int faces) { simplification_target_ = faces; }
+  int getSimplificationTarget () const { return simplification_target_; }
+
+  /** \brief Half width of the refinement band of the multi-resolution scheme, in mean edge
+    * lengths of the simplified mesh, >= 0 (0: the projected labels are kept). Default 2. */
+  void setRefinementBand (double edge_lengths) { refinement_band_ = edge_lengths; }
+  double getRefinementBand () const { return refinement_band_; }
+
+  /** \brief The simplified mesh of the last multi-resolution run (null when the last run
+    * was direct). */
+  TriangleMeshConstPtr getSimplifiedMesh () const;
+
   /** \brief Decompose; parts are the leaves, each the increasing face indices of one part.
     * \return false (with PCL_ERROR and no parts) on bad input */
   bool segment (std::vector<pcl::PointIndices>& parts);
@@ -187,6 +206,8 @@ public:
   std::size_t getDijkstraRuns () const { return dijkstra_runs_; }
 
 private:
+  struct MultiResolutionState;
+  bool segmentMultiResolution (std::vector<pcl::PointIndices>& parts);
   bool prepare ();
   void splitNode (pcl::index_t node, int forced_k, double root_avg_distance, double root_gap,
                   std::vector<std::vector<pcl::index_t>>& children,
@@ -217,6 +238,11 @@ private:
   bool hard_update_ = true;
   double min_patch_area_ = 0.01;
   int min_patch_faces_ = 40;
+
+  int simplification_target_ = 0;
+  double refinement_band_ = 2.0;
+  // Simplified mesh, projection and its graphs, kept across runs (fuzzy_cut_multiresolution.cpp).
+  std::shared_ptr<MultiResolutionState> multires_;
 
   pcl::mesh_decomp::DecompositionHierarchy hierarchy_;
   std::vector<FuzzyRegionRecord> fuzzy_regions_;

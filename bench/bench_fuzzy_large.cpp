@@ -1,0 +1,180 @@
+/*
+ * SPDX-License-Identifier: BSD-3-Clause
+ *
+ * bench_fuzzy_large: pcl::FuzzyCutDecomposition on large meshes, direct and multi-resolution
+ * (Katz-Tal section 5). The largest PSB mesh (or a mesh given on the command line) is
+ * refined by edge subdivision in memory to about the requested face counts; for each, every
+ * configuration runs in its own child process so that its peak memory is its own. The
+ * multi-resolution run is also broken into its stages (decimation, projection, coarse
+ * decomposition, input graphs, band refinement), timed one by one.
+ *
+ *   bench_fuzzy_large [mesh.off] [--faces 51000,500000] [--target 20000]
+ */
+#include "bench_support.h"
+
+#include <pcl/mesh_decomp/band_refinement.h>
+#include <pcl/mesh_decomp/dual_graph.h>
+#include <pcl/mesh_decomp/dual_graph_distance.h>
+#include <pcl/mesh_decomp/edge_subdivision.h>
+#include <pcl/mesh_decomp/label_projection.h>
+#include <pcl/mesh_decomp/mesh_decimation.h>
+#include <pcl/mesh_decomp/mesh_io.h>
+#include <pcl/mesh_decomp/mesh_topology.h>
+#include <pcl/segmentation/fuzzy_cut_decomposition.h>
+
+#include <pcl/console/parse.h>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <sstream>
+#include <string>
+
+using pcl::mesh_decomp::TriangleMesh;
+
+namespace
+{
+void
+report (const char* what, const bench::Timing& t)
+{
+  std::printf ("    %-34s wall %9.1f ms  cpu %9.1f ms  peak RSS so far %7.1f MB\n", what, t.wall_ms, t.cpu_ms,
+               bench::peakRssMb ());
+  std::fflush (stdout);
+}
+
+/** The mesh refined by edge subdivision to about `faces` faces (a copy when it has more). */
+std::shared_ptr<TriangleMesh>
+refined (const TriangleMesh& mesh, std::size_t faces)
+{
+  auto out = std::make_shared<TriangleMesh> (mesh);
+  if (faces <= mesh.numFaces ())
+    return out;
+  // Splitting every edge longer than sigma multiplies the faces by about (mean / sigma)^2;
+  // the cap stops at the wanted count.
+  const double sigma = pcl::mesh_decomp::meanEdgeLength (mesh) * std::sqrt (double (mesh.numFaces ()) / faces) * 0.8;
+  std::vector<pcl::index_t> parent;
+  pcl::mesh_decomp::subdivideLongEdges (mesh, sigma, *out, parent, faces);
+  return out;
+}
+
+void
+runWhole (const std::shared_ptr<const TriangleMesh>& mesh, int target)
+{
+  std::vector<pcl::PointIndices> parts;
+  pcl::FuzzyCutDecomposition d;
+  d.setSimplificationTarget (target);
+  const auto t = bench::bestOf (1, [&] {
+    d.setInputMesh (mesh);
+    d.segment (parts);
+  });
+  char what[96];
+  std::snprintf (what, sizeof (what), "segment, target %d: %zu parts", target, parts.size ());
+  report (what, t);
+}
+
+void
+runStages (const std::shared_ptr<const TriangleMesh>& mesh, int target)
+{
+  std::unique_ptr<pcl::mesh_decomp::MeshTopology> topology;
+  std::vector<pcl::index_t> component;
+  std::size_t num_components = 0;
+  report ("topology and components", bench::bestOf (1, [&] {
+            topology = std::make_unique<pcl::mesh_decomp::MeshTopology> (*mesh);
+            num_components = pcl::mesh_decomp::faceComponents (*topology, component);
+          }));
+  auto coarse = std::make_shared<TriangleMesh> ();
+  std::vector<pcl::index_t> coarse_component, copied, closest;
+  report ("decimation (VTK quadric)", bench::bestOf (1, [&] {
+            pcl::mesh_decomp::decimateComponents (*mesh, component, num_components, target, 200, *coarse,
+                                                  coarse_component, copied);
+          }));
+  report ("projection (kd-tree, closest face)", bench::bestOf (1, [&] {
+            pcl::mesh_decomp::projectToClosestFaces (*mesh, component, *coarse, coarse_component, closest);
+          }));
+  std::vector<int> coarse_labels;
+  report ("decomposition of the coarse mesh", bench::bestOf (1, [&] {
+            pcl::FuzzyCutDecomposition d;
+            d.setInputMesh (std::shared_ptr<const TriangleMesh> (coarse));
+            std::vector<pcl::PointIndices> parts;
+            d.segment (parts);
+            coarse_labels = d.getFaceLabels ();
+          }));
+  std::unique_ptr<pcl::mesh_decomp::DualGraph> dual;
+  std::unique_ptr<pcl::mesh_decomp::DualGraphDistance> distance;
+  pcl::mesh_decomp::FaceGeometry geometry;
+  report ("input dual graph and weights", bench::bestOf (1, [&] {
+            geometry = pcl::mesh_decomp::computeFaceGeometry (*mesh);
+            dual = std::make_unique<pcl::mesh_decomp::DualGraph> (*mesh, *topology, geometry);
+            distance = std::make_unique<pcl::mesh_decomp::DualGraphDistance> (*dual, 0.5, 0.1);
+          }));
+  std::vector<int> labels (mesh->numFaces ());
+  for (std::size_t f = 0; f < labels.size (); ++f)
+    labels[f] = coarse_labels[closest[f]];
+  pcl::mesh_decomp::BandRefinementStats stats;
+  const double width = 2.0 * pcl::mesh_decomp::meanEdgeLength (*coarse);
+  const auto t = bench::bestOf (1, [&] {
+    stats = pcl::mesh_decomp::refineBoundariesInBand (dual->graph (), distance->capacities (), geometry.areas,
+                                                      width, labels);
+  });
+  char what[128];
+  std::snprintf (what, sizeof (what), "band refinement: %zu pairs, %zu band faces", stats.pairs,
+                 stats.band_faces);
+  report (what, t);
+  std::printf ("    coarse mesh: %zu faces\n", coarse->numFaces ());
+}
+
+/** Run work in a child process: its peak memory is then its own. */
+void
+isolated (const std::function<void ()>& work)
+{
+  std::fflush (stdout);
+  const pid_t pid = fork ();
+  if (pid == 0)
+  {
+    work ();
+    std::fflush (stdout);
+    _exit (0);
+  }
+  int status = 0;
+  waitpid (pid, &status, 0);
+}
+} // namespace
+
+int
+main (int argc, char** argv)
+{
+  std::string path = std::string (SHAPE_DECOMP_PSB_DIR) + "/off/284.off";
+  const auto files = pcl::console::parse_file_extension_argument (argc, argv, ".off");
+  if (!files.empty ())
+    path = argv[files.front ()];
+  std::string sizes = "51000,500000";
+  int target = 20000;
+  pcl::console::parse_argument (argc, argv, "--faces", sizes);
+  pcl::console::parse_argument (argc, argv, "--target", target);
+  TriangleMesh base;
+  std::string error;
+  if (!pcl::mesh_decomp::loadMesh (path, base, error))
+  {
+    std::fprintf (stderr, "bench_fuzzy_large: %s (give a mesh on the command line)\n", error.c_str ());
+    return 1;
+  }
+  std::printf ("bench_fuzzy_large: %s, %zu faces; multi-resolution target %d; one run each, each "
+               "configuration in its own process\n",
+               path.c_str (), base.numFaces (), target);
+  std::stringstream list (sizes);
+  for (std::string item; std::getline (list, item, ',');)
+  {
+    const std::size_t want = std::stoul (item);
+    const std::shared_ptr<const TriangleMesh> mesh = refined (base, want);
+    std::printf ("%zu faces, %zu vertices (base RSS %.1f MB)\n", mesh->numFaces (), mesh->numVertices (),
+                 bench::peakRssMb ());
+    isolated ([&] { runWhole (mesh, 0); });
+    isolated ([&] { runWhole (mesh, target); });
+    std::printf ("  stages of the multi-resolution run:\n");
+    isolated ([&] { runStages (mesh, target); });
+  }
+  return 0;
+}

@@ -1,0 +1,190 @@
+/*
+ * SPDX-License-Identifier: BSD-3-Clause
+ */
+#include <pcl/mesh_decomp/mesh_decimation.h>
+
+#include <pcl/console/print.h>
+
+#include <vtkCellArray.h>
+#include <vtkIdList.h>
+#include <vtkNew.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkQuadricDecimation.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace pcl
+{
+namespace mesh_decomp
+{
+
+namespace
+{
+/** The faces of input listed in faces as a compact mesh (only the vertices they use). */
+TriangleMesh
+extractFaces (const TriangleMesh& input, const std::vector<pcl::index_t>& faces)
+{
+  TriangleMesh out;
+  std::vector<pcl::index_t> remap (input.numVertices (), -1);
+  out.faces.reserve (faces.size ());
+  for (const auto f : faces)
+  {
+    Face g;
+    for (int c = 0; c < 3; ++c)
+    {
+      const pcl::index_t v = input.faces[f][c];
+      if (remap[v] < 0)
+      {
+        remap[v] = static_cast<pcl::index_t> (out.vertices.size ());
+        out.vertices.push_back (input.vertices[v]);
+      }
+      g[c] = remap[v];
+    }
+    out.faces.push_back (g);
+  }
+  return out;
+}
+
+void
+append (const TriangleMesh& part, TriangleMesh& output)
+{
+  const auto offset = static_cast<pcl::index_t> (output.vertices.size ());
+  output.vertices.insert (output.vertices.end (), part.vertices.begin (), part.vertices.end ());
+  for (const auto& f : part.faces)
+    output.faces.push_back ({f[0] + offset, f[1] + offset, f[2] + offset});
+}
+} // namespace
+
+bool
+decimateMesh (const TriangleMesh& input, std::size_t target_faces, TriangleMesh& output)
+{
+  output = TriangleMesh ();
+  if (input.numFaces () == 0 || target_faces < 4)
+  {
+    PCL_ERROR ("[pcl::mesh_decomp::decimateMesh] %s\n",
+               input.numFaces () == 0 ? "mesh has 0 faces" : "target face count must be >= 4");
+    return false;
+  }
+  if (input.numFaces () <= target_faces)
+  {
+    output = input;
+    return true;
+  }
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble ();
+  points->SetNumberOfPoints (static_cast<vtkIdType> (input.numVertices ()));
+  for (std::size_t v = 0; v < input.numVertices (); ++v)
+    points->SetPoint (static_cast<vtkIdType> (v), input.vertices[v].data ());
+  vtkNew<vtkCellArray> polys;
+  polys->AllocateEstimate (static_cast<vtkIdType> (input.numFaces ()), 3);
+  std::size_t kept = 0;
+  for (const auto& f : input.faces)
+  {
+    if (f[0] == f[1] || f[1] == f[2] || f[0] == f[2])
+      continue;
+    const vtkIdType ids[3] = {f[0], f[1], f[2]};
+    polys->InsertNextCell (3, ids);
+    ++kept;
+  }
+  if (kept <= target_faces)
+  {
+    output = input;
+    return true;
+  }
+  vtkNew<vtkPolyData> poly;
+  poly->SetPoints (points);
+  poly->SetPolys (polys);
+  vtkNew<vtkQuadricDecimation> decimation;
+  decimation->SetInputData (poly);
+  decimation->SetTargetReduction (1.0 - static_cast<double> (target_faces) / static_cast<double> (kept));
+  decimation->Update ();
+  vtkPolyData* result = decimation->GetOutput ();
+
+  // Only the vertices that the output triangles use, in order of first use.
+  std::vector<pcl::index_t> remap (static_cast<std::size_t> (result->GetNumberOfPoints ()), -1);
+  vtkCellArray* cells = result->GetPolys ();
+  vtkNew<vtkIdList> cell;
+  for (cells->InitTraversal (); cells->GetNextCell (cell);)
+  {
+    if (cell->GetNumberOfIds () != 3)
+      continue;
+    Face g;
+    for (int c = 0; c < 3; ++c)
+    {
+      const vtkIdType v = cell->GetId (c);
+      if (remap[v] < 0)
+      {
+        remap[v] = static_cast<pcl::index_t> (output.vertices.size ());
+        double p[3];
+        result->GetPoint (v, p);
+        output.vertices.emplace_back (p[0], p[1], p[2]);
+      }
+      g[c] = remap[v];
+    }
+    if (g[0] != g[1] && g[1] != g[2] && g[0] != g[2])
+      output.faces.push_back (g);
+  }
+  if (output.faces.empty ())
+  {
+    PCL_WARN ("[pcl::mesh_decomp::decimateMesh] the decimation left no faces; the mesh is copied\n");
+    output = input;
+  }
+  return true;
+}
+
+bool
+decimateComponents (const TriangleMesh& input, const std::vector<pcl::index_t>& component,
+                    std::size_t num_components, std::size_t target_faces, std::size_t min_faces,
+                    TriangleMesh& output, std::vector<pcl::index_t>& output_component,
+                    std::vector<pcl::index_t>& copied_from)
+{
+  output = TriangleMesh ();
+  output_component.clear ();
+  copied_from.clear ();
+  if (input.numFaces () == 0 || component.size () != input.numFaces () || target_faces < 4)
+  {
+    PCL_ERROR ("[pcl::mesh_decomp::decimateComponents] %s\n",
+               input.numFaces () == 0 ? "mesh has 0 faces"
+               : target_faces < 4     ? "target face count must be >= 4"
+                                      : "one component id per face expected");
+    return false;
+  }
+  std::vector<std::vector<pcl::index_t>> faces (num_components);
+  for (std::size_t f = 0; f < component.size (); ++f)
+  {
+    if (component[f] < 0 || static_cast<std::size_t> (component[f]) >= num_components)
+    {
+      PCL_ERROR ("[pcl::mesh_decomp::decimateComponents] component id %d out of range\n",
+                 static_cast<int> (component[f]));
+      return false;
+    }
+    faces[component[f]].push_back (static_cast<pcl::index_t> (f));
+  }
+  const double ratio = static_cast<double> (target_faces) / static_cast<double> (input.numFaces ());
+  for (std::size_t c = 0; c < num_components; ++c)
+  {
+    const std::size_t n = faces[c].size ();
+    const std::size_t want =
+        std::max (static_cast<std::size_t> (std::ceil (ratio * n)), std::min (n, min_faces));
+    const TriangleMesh part = extractFaces (input, faces[c]);
+    if (want >= n)
+    {
+      append (part, output);
+      copied_from.insert (copied_from.end (), faces[c].begin (), faces[c].end ());
+    }
+    else
+    {
+      TriangleMesh coarse;
+      decimateMesh (part, std::max<std::size_t> (want, 4), coarse);
+      append (coarse, output);
+      copied_from.resize (output.numFaces (), -1);
+    }
+    output_component.resize (output.numFaces (), static_cast<pcl::index_t> (c));
+  }
+  return true;
+}
+
+} // namespace mesh_decomp
+} // namespace pcl
