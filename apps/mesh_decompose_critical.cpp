@@ -38,10 +38,20 @@ printOptions ()
       "                       (default %g)\n"
       "  --paper-order        the highest maximum floods first, as in the paper (default: last;\n"
       "                       --paper implies it)\n"
+      "  --no-contour-cut     keep each flood as grown (default: cut it back to its most\n"
+      "                       concave iso-contour)\n"
+      "  --contour-concavity Q  least concavity of a contour cut, about half the crease angle\n"
+      "                       in radians (default %g)\n"
+      "  --contour-band B     width of the band scoring a contour, relative to the largest\n"
+      "                       geodesic distance (default %g)\n"
+      "  --contour-extension E  run past the saddle by E x largest distance before the cut\n"
+      "                       (default %g)\n"
+      "  --contour-window W   search contours from (1-W) x stopping radius on (default %g)\n"
       "  -k N                 the N-1 most persistent seeds flood instead of those above\n"
       "                       --persistence, then the smallest parts merge until N remain\n",
       d.getSubdivisionFactor (), d.getPersistenceThreshold (), d.getMinFloodArea (), d.getMinPartArea (),
-      d.getMaxFloodArea (), d.getWideningRatio (), d.getMaxCutRatio ());
+      d.getMaxFloodArea (), d.getWideningRatio (), d.getMaxCutRatio (), d.getMinContourConcavity (),
+      d.getContourBand (), d.getContourExtension (), d.getContourWindow ());
 }
 
 bool
@@ -63,6 +73,12 @@ run (int argc, char** argv, const std::shared_ptr<const pcl::mesh_decomp::Triang
   pcl::console::parse_argument (argc, argv, "--max-flood-area", max_flood);
   pcl::console::parse_argument (argc, argv, "--widening", widening);
   pcl::console::parse_argument (argc, argv, "--cut-ratio", cut_ratio);
+  double concavity = d.getMinContourConcavity (), band = d.getContourBand ();
+  double extension = d.getContourExtension (), window = d.getContourWindow ();
+  pcl::console::parse_argument (argc, argv, "--contour-concavity", concavity);
+  pcl::console::parse_argument (argc, argv, "--contour-band", band);
+  pcl::console::parse_argument (argc, argv, "--contour-extension", extension);
+  pcl::console::parse_argument (argc, argv, "--contour-window", window);
   if (!(sigma_factor > 0.0) || sigma < 0.0)
   {
     error = "--sigma-factor must be > 0 and --sigma >= 0";
@@ -80,6 +96,11 @@ run (int argc, char** argv, const std::shared_ptr<const pcl::mesh_decomp::Triang
   d.setWideningRatio (widening);
   d.setMaxCutRatio (cut_ratio);
   d.setHighestMaximumLast (!pcl::console::find_switch (argc, argv, "--paper-order"));
+  d.setContourCut (!pcl::console::find_switch (argc, argv, "--no-contour-cut"));
+  d.setMinContourConcavity (concavity);
+  d.setContourBand (band);
+  d.setContourExtension (extension);
+  d.setContourWindow (window);
   d.setNumberOfParts (k);
   d.setInputMesh (mesh);
 

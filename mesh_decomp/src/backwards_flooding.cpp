@@ -25,6 +25,7 @@ floodFromSeed (pcl::decomp::DijkstraSearch& search, pcl::index_t seed, const std
   const bool growth = track && limits.growth_ratio > 0.0;
   double front = 0.0; // dA/dr over the last window, once a window has passed
   pcl::decomp::DijkstraSearch::Options options;
+  options.max_distance = limits.max_radius;
   options.on_settle = [&] (pcl::index_t v, double r) {
     if (v != seed && (stop[v] || labels[v] >= 0))
     {
@@ -42,7 +43,7 @@ floodFromSeed (pcl::decomp::DijkstraSearch& search, pcl::index_t seed, const std
       if (track)
       {
         history.emplace_back (r, area);
-        while (history[tail + 1].first <= r - limits.window)
+        while (tail + 1 < history.size () && history[tail + 1].first <= r - limits.window)
           ++tail;
         if (r - history[tail].first >= limits.window)
           front = (area - history[tail].second) / (r - history[tail].first);

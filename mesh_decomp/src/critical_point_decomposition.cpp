@@ -6,6 +6,7 @@
 #include <pcl/decomp/dijkstra.h>
 #include <pcl/decomp/label_io.h>
 #include <pcl/mesh_decomp/backwards_flooding.h>
+#include <pcl/mesh_decomp/concave_contour.h>
 #include <pcl/mesh_decomp/edge_subdivision.h>
 #include <pcl/mesh_decomp/maximum_persistence.h>
 #include <pcl/mesh_decomp/part_labels.h>
@@ -183,7 +184,11 @@ CriticalPointDecomposition::computeFields ()
               "stay longer than %g\n", working_.numFaces (), sigma);
 
   topology_ = mesh_decomp::MeshTopology (working_);
-  working_areas_ = mesh_decomp::computeFaceGeometry (working_).areas;
+  {
+    const mesh_decomp::FaceGeometry geometry = mesh_decomp::computeFaceGeometry (working_);
+    working_areas_ = geometry.areas;
+    bending_ = mesh_decomp::vertexBending (working_, topology_, geometry.normals);
+  }
   const bool same = working_.numFaces () == num_faces;
   if (same)
   {
@@ -292,6 +297,15 @@ CriticalPointDecomposition::segment (std::vector<pcl::PointIndices>& parts)
     return false;
   }
 
+  if (!(min_contour_concavity_ >= 0.0) || !(contour_band_ > 0.0) || !(contour_extension_ >= 0.0) ||
+      !(contour_window_ >= 0.0 && contour_window_ <= 1.0))
+  {
+    PCL_ERROR ("[pcl::CriticalPointDecomposition::segment] contour cut parameters out of range (concavity %g "
+               ">= 0, band %g > 0, extension %g >= 0, window %g in [0, 1])\n", min_contour_concavity_,
+               contour_band_, contour_extension_, contour_window_);
+    return false;
+  }
+
   const TriangleMesh& input = *input_;
   const std::size_t n = working_.numVertices ();
   const pcl::decomp::CsrGraph& graph = topology_.vertexGraph ();
@@ -378,6 +392,7 @@ CriticalPointDecomposition::segment (std::vector<pcl::PointIndices>& parts)
   std::vector<int> labels (n, -1);
   pcl::decomp::DijkstraSearch search (graph);
   std::vector<pcl::index_t> flooded;
+  const std::vector<char> no_stops (n, 0);
   int next_label = 0;
   auto flood = [&] (pcl::index_t seed, const std::vector<char>& stops) {
     const pcl::index_t c = vertex_component_[seed];
@@ -392,9 +407,43 @@ CriticalPointDecomposition::segment (std::vector<pcl::PointIndices>& parts)
       limits.min_radius = 0.05 * component_height_[c];
       limits.max_cut_ratio = max_cut_ratio_;
     }
-    mesh_decomp::floodFromSeed (search, seed, stops, next_label, labels, flooded, limits);
+    const mesh_decomp::FloodEnd end = mesh_decomp::floodFromSeed (search, seed, stops, next_label, labels, flooded, limits);
     if (flooded.empty ())
       return;
+    if (simplify_ && contour_cut_)
+    {
+      // Let the flood run a little past its saddle, then cut it back to its most concave
+      // iso-contour near the end, where the protrusion meets the body.
+      const double height = component_height_[c];
+      double reach = search.distance (flooded.back ());
+      if (end == mesh_decomp::FloodEnd::Saddle)
+      {
+        for (const pcl::index_t v : flooded)
+          labels[v] = -1;
+        mesh_decomp::FloodLimits extended = limits;
+        extended.max_radius = reach + contour_extension_ * height;
+        mesh_decomp::floodFromSeed (search, seed, no_stops, next_label, labels, flooded, extended);
+        if (flooded.empty ())
+          return;
+      }
+      std::vector<double> radius (flooded.size ());
+      for (std::size_t i = 0; i < flooded.size (); ++i)
+        radius[i] = search.distance (flooded[i]);
+      const mesh_decomp::ContourCut cut = mesh_decomp::mostConcaveContour (
+          flooded, radius, bending_, vertex_areas_, contour_band_ * height, (1.0 - contour_window_) * reach,
+          radius.back ());
+      if (cut.found && cut.score < -min_contour_concavity_)
+      {
+        std::size_t keep = 0;
+        while (keep < flooded.size () && radius[keep] < cut.radius)
+          ++keep;
+        for (std::size_t i = keep; i < flooded.size (); ++i)
+          labels[flooded[i]] = -1;
+        flooded.resize (keep);
+        if (flooded.empty ())
+          return;
+      }
+    }
     if (simplify_)
     {
       double area = 0.0;

@@ -7,6 +7,7 @@
 #include <pcl/decomp/label_io.h>
 #include <pcl/decomp/union_find.h>
 #include <pcl/mesh_decomp/backwards_flooding.h>
+#include <pcl/mesh_decomp/concave_contour.h>
 #include <pcl/mesh_decomp/critical_vertices.h>
 #include <pcl/mesh_decomp/edge_subdivision.h>
 #include <pcl/mesh_decomp/maximum_persistence.h>
@@ -375,6 +376,78 @@ TEST (BackwardsFlooding, StopsAtSaddleAndLabelledVertices)
   EXPECT_EQ (2u, flooded.size ()); // 4, then 3 (distance 1, smaller index), then 5 is met
 }
 
+TEST (BackwardsFlooding, MaxRadiusBoundsTheDisc)
+{
+  std::vector<pcl::decomp::WeightedArc> arcs;
+  for (int i = 0; i < 9; ++i)
+    arcs.push_back ({i, i + 1, 1.0});
+  const pcl::decomp::CsrGraph path (10, arcs, true);
+  pcl::decomp::DijkstraSearch search (path);
+  const std::vector<char> none (10, 0);
+  std::vector<int> labels (10, -1);
+  std::vector<pcl::index_t> flooded;
+  pcl::mesh_decomp::FloodLimits limits;
+  limits.max_radius = 2.5;
+  EXPECT_EQ (pcl::mesh_decomp::FloodEnd::Exhausted,
+             pcl::mesh_decomp::floodFromSeed (search, 0, none, 0, labels, flooded, limits));
+  EXPECT_EQ (3u, flooded.size ()); // radii 0, 1, 2
+  EXPECT_EQ (-1, labels[3]);
+}
+
+// ---- Beyond the paper: the contour cut ------------------------------------------------------
+
+TEST (ConcaveContour, BendingOfCreasesAndOfACube)
+{
+  // The fold's only bent edge is a right-angled valley of length 1: -pi/4 in all, half at
+  // each end; the flat diagonals give nothing.
+  const TriangleMesh fold = test_meshes::concaveFold ();
+  const pcl::mesh_decomp::MeshTopology fold_topo (fold);
+  const auto fold_bend =
+      pcl::mesh_decomp::vertexBending (fold, fold_topo, pcl::mesh_decomp::computeFaceGeometry (fold).normals);
+  EXPECT_NEAR (-M_PI / 8, fold_bend[2], 1e-12);
+  EXPECT_NEAR (-M_PI / 8, fold_bend[3], 1e-12);
+  EXPECT_NEAR (0.0, fold_bend[0], 1e-12);
+  EXPECT_NEAR (0.0, fold_bend[5], 1e-12);
+  // The unit cube is convex: twelve right-angled ridges of length 1 make the total mean
+  // curvature 3 pi, and no vertex bends concavely.
+  const TriangleMesh cube = test_meshes::cube ();
+  const pcl::mesh_decomp::MeshTopology cube_topo (cube);
+  const auto cube_bend =
+      pcl::mesh_decomp::vertexBending (cube, cube_topo, pcl::mesh_decomp::computeFaceGeometry (cube).normals);
+  double total = 0.0;
+  for (const double b : cube_bend)
+  {
+    EXPECT_GE (b, 0.0);
+    total += b;
+  }
+  EXPECT_NEAR (3 * M_PI, total, 1e-9);
+}
+
+TEST (ConcaveContour, PicksTheMostConcaveBandInTheWindow)
+{
+  // Forty vertices at radius 0.1 i with unit area; a crease at radius 1.5 and a deeper one at
+  // radius 3.5.
+  std::vector<pcl::index_t> order;
+  std::vector<double> radius, bending (40, 0.01), areas (40, 1.0);
+  for (int i = 0; i < 40; ++i)
+  {
+    order.push_back (i);
+    radius.push_back (0.1 * i);
+  }
+  bending[15] = -0.5;
+  bending[35] = -1.0;
+  auto cut = pcl::mesh_decomp::mostConcaveContour (order, radius, bending, areas, 0.25, 0.0, 10.0);
+  ASSERT_TRUE (cut.found);
+  EXPECT_NEAR (3.5, cut.radius, 1e-9);
+  EXPECT_LT (cut.score, 0.0);
+  // Outside the window the deeper crease is not seen.
+  cut = pcl::mesh_decomp::mostConcaveContour (order, radius, bending, areas, 0.25, 0.5, 2.5);
+  ASSERT_TRUE (cut.found);
+  EXPECT_NEAR (1.5, cut.radius, 1e-9);
+  // A band wider than the flood fits nowhere.
+  EXPECT_FALSE (pcl::mesh_decomp::mostConcaveContour (order, radius, bending, areas, 10.0, 0.0, 10.0).found);
+}
+
 // ---- The whole method on shapes with known answers ----------------------------------------
 
 TEST_F (CriticalPointDecompositionTest, StarArmsTipsAndSaddles)
@@ -415,21 +488,26 @@ TEST_F (CriticalPointDecompositionTest, StarArmsTipsAndSaddles)
     }
   }
   EXPECT_GE (saddles, 2);
-  // Four arms in four different parts, each arm almost entirely in its own.
+  // Four arms and the body: each arm almost entirely in a part of its own, and the body,
+  // the base component, almost entirely in a fifth. The floods are cut back to the concave
+  // crease where each arm joins; without that cut the discs grown from the tips reach into
+  // the body up to the saddles on its far side.
   const auto dominant = dominantParts (truth, cpd.getFaceLabels ());
   std::set<int> arm_parts;
   for (int a = 1; a <= 4; ++a)
   {
-    EXPECT_GT (dominant[a].second, 0.85) << "arm " << a;
+    EXPECT_GT (dominant[a].second, 0.9) << "arm " << a;
     arm_parts.insert (dominant[a].first);
   }
   EXPECT_EQ (4u, arm_parts.size ());
-  // The body is the base component: what no flood reached. The discs grown from the tips
-  // reach into it up to the saddles on its far side, so it keeps only its largest share.
   EXPECT_EQ (5u, parts.size ());
   EXPECT_EQ (0u, arm_parts.count (dominant[0].first));
-  EXPECT_GT (dominant[0].second, 0.35);
+  EXPECT_GT (dominant[0].second, 0.85);
   EXPECT_TRUE (everyPartConnected (*mesh, cpd.getFaceLabels ()));
+  // The cut is what makes the body whole: with it off, the body keeps far less.
+  cpd.setContourCut (false);
+  ASSERT_TRUE (cpd.segment (parts));
+  EXPECT_LT (dominantParts (truth, cpd.getFaceLabels ())[0].second, 0.85);
 }
 
 TEST_F (CriticalPointDecompositionTest, HumanoidLimbsHeadTorso)
@@ -443,18 +521,18 @@ TEST_F (CriticalPointDecompositionTest, HumanoidLimbsHeadTorso)
   std::vector<pcl::PointIndices> parts;
   ASSERT_TRUE (cpd.segment (parts));
   EXPECT_EQ (6u, parts.size ());
-  // Head, two arms, two legs: each mostly in a part of its own; the torso's main part is
-  // none of theirs.
+  // Head, two arms, two legs: each almost entirely in a part of its own; the torso almost
+  // entirely in a sixth.
   const auto dominant = dominantParts (truth, cpd.getFaceLabels ());
   std::set<int> used;
   for (int p = 1; p <= 5; ++p)
   {
-    EXPECT_GT (dominant[p].second, 0.85) << "part " << p;
+    EXPECT_GT (dominant[p].second, 0.9) << "part " << p;
     used.insert (dominant[p].first);
   }
   EXPECT_EQ (5u, used.size ());
   EXPECT_EQ (0u, used.count (dominant[0].first));
-  EXPECT_GT (dominant[0].second, 0.6);
+  EXPECT_GT (dominant[0].second, 0.9);
   EXPECT_TRUE (everyPartConnected (*mesh, cpd.getFaceLabels ()));
 }
 
@@ -637,6 +715,15 @@ TEST_F (CriticalPointDecompositionTest, BadInputGivesErrorsAndEmptyResults)
   cpd.setMaxFloodArea (0.0);
   EXPECT_FALSE (cpd.segment (parts));
   cpd.setMaxFloodArea (0.5);
+  cpd.setContourBand (0.0);
+  EXPECT_FALSE (cpd.segment (parts));
+  cpd.setContourBand (0.02);
+  cpd.setContourWindow (1.5);
+  EXPECT_FALSE (cpd.segment (parts));
+  cpd.setContourWindow (0.5);
+  cpd.setMinContourConcavity (-0.1);
+  EXPECT_FALSE (cpd.segment (parts));
+  cpd.setMinContourConcavity (0.0);
   EXPECT_TRUE (cpd.segment (parts));
   auto empty_poly = std::make_shared<pcl::PolygonMesh> ();
   cpd.setInputMesh (pcl::PolygonMesh::ConstPtr (empty_poly));

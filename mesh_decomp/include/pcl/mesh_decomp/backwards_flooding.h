@@ -41,6 +41,9 @@ struct FloodLimits
     * circumference c flooded over a length h gives c / h; a cut through a neck is far
     * below 1. Needs window > 0; infinity: never dropped. */
   double max_cut_ratio = std::numeric_limits<double>::infinity ();
+  /** Vertices farther than this from the seed are not flooded (the flood then ends as
+    * Exhausted). */
+  double max_radius = std::numeric_limits<double>::infinity ();
 };
 
 /** \brief Backwards flooding from one seed (step 6 of Zhou and Huang).

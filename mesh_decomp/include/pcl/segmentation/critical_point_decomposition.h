@@ -51,6 +51,11 @@ namespace pcl
   *    (getWideningRatio ()) and at getMaxFloodArea () of its component; a flood stopped by
   *    the area bound is dropped when its cut is wide (getMaxCutRatio ()), so wide bodies
   *    stay whole while tubes split; floods below getMinFloodArea () are undone;
+  *  - boundaries: each flood is cut back to its most concave iso-contour near where it
+  *    stopped (setContourCut (), pcl::mesh_decomp::mostConcaveContour), so that it ends at
+  *    the crease where its protrusion joins the body; the saddles of mu lie past that
+  *    junction, on the far side, and the floods of the root and of the highest maximum meet
+  *    no saddle of theirs at all;
   *  - clean-up: parts below getMinPartArea () of their component, and pieces of a part cut
   *    off from its main piece, merge into their neighbour (pcl::mesh_decomp::mergeSmallParts).
   * With simplification off every sign-change maximum seeds, every sign-change saddle stops
@@ -174,6 +179,51 @@ public:
   double
   getMaxCutRatio () const { return max_cut_ratio_; }
 
+  /** \brief Cut each flood back to its most concave iso-contour (default true).
+    *
+    * A flood that met a saddle first runs on past it by getContourExtension () times the
+    * component's largest mu; then, among the iso-contours of its distance from the seed
+    * between (1 - getContourWindow ()) times the radius where it stopped and its end, the
+    * one whose band (getContourBand () times the largest mu wide) bends most concavely
+    * per unit length (pcl::mesh_decomp::mostConcaveContour) becomes its boundary, if that
+    * bending is below -getMinContourConcavity (). Geodesic discs from tips reach past the
+    * junction of a protrusion up to the saddles, which lie on the far side of the body
+    * for the floods that the paper's saddles do not stop; the concave crease where the
+    * protrusion joins is where humans cut (the minima rule). */
+  void
+  setContourCut (bool enable) { contour_cut_ = enable; }
+  bool
+  getContourCut () const { return contour_cut_; }
+
+  /** \brief Least concavity of a contour cut: minus the bending per unit length, about half
+    * the turning angle of a crease in radians; range >= 0, default 0 (any concave contour:
+    * the most concave one is taken however shallow, since PSB scored best so). */
+  void
+  setMinContourConcavity (double value) { min_contour_concavity_ = value; }
+  double
+  getMinContourConcavity () const { return min_contour_concavity_; }
+
+  /** \brief Width of the band scoring a contour, relative to the component's largest mu;
+    * range > 0, default 0.02. */
+  void
+  setContourBand (double fraction) { contour_band_ = fraction; }
+  double
+  getContourBand () const { return contour_band_; }
+
+  /** \brief How far a flood runs past its saddle before the contour cut, relative to the
+    * component's largest mu; range >= 0, default 0.05. */
+  void
+  setContourExtension (double fraction) { contour_extension_ = fraction; }
+  double
+  getContourExtension () const { return contour_extension_; }
+
+  /** \brief Contours searched: from (1 - window) times the flood's stopping radius to its
+    * end; range [0, 1], default 0.5. */
+  void
+  setContourWindow (double fraction) { contour_window_ = fraction; }
+  double
+  getContourWindow () const { return contour_window_; }
+
   /** \brief Whether the highest maximum of each component floods after the other maxima
     * (default true), so that it cannot take the body before the protrusions are claimed. */
   void
@@ -272,6 +322,11 @@ private:
   double max_flood_area_ = 0.5;
   double widening_ratio_ = 3.0;
   double max_cut_ratio_ = 5.0;
+  bool contour_cut_ = true;
+  double min_contour_concavity_ = 0.0;
+  double contour_band_ = 0.02;
+  double contour_extension_ = 0.05;
+  double contour_window_ = 0.5;
   bool immortal_last_ = true;
   int num_parts_ = -1;
 
@@ -283,6 +338,7 @@ private:
   std::vector<pcl::index_t> working_to_input_;
   pcl::mesh_decomp::MeshTopology topology_;
   std::vector<double> working_areas_;
+  std::vector<double> bending_;
   std::vector<double> vertex_areas_;
   std::vector<pcl::index_t> vertex_component_;
   std::vector<double> component_area_;
