@@ -72,6 +72,7 @@ printHelp (const char* program)
   print_info ("  --merge_concave F        merge parts with < F concave boundary (default %.2f)\n", d.getMergeConcaveFraction ());
   print_info ("  --min_part F             parts below F * points are merged (default %.4f)\n", d.getMinPartFraction ());
   print_info ("  --no_orient              trust the input's normal_x/y/z fields as outward\n");
+  print_info ("  --threads N              threads for the per-point steps, 0 = automatic (default %u)\n", d.getNumberOfThreads ());
   print_info ("  --skeleton PREFIX        also write PREFIX_skeleton.ply/.json, PREFIX_skeleton_full.ply,\n"
               "                           PREFIX_graph.dot/.json (skeleton and semantic graph)\n");
   print_info ("  -q                       print only errors\n");
@@ -171,6 +172,14 @@ main (int argc, char** argv)
   sdau.setVariationThreshold (variation);
   sdau.setMergeConcaveFraction (merge);
   sdau.setMinPartFraction (min_part);
+  int threads = static_cast<int> (sdau.getNumberOfThreads ());
+  pcl::console::parse_argument (argc, argv, "--threads", threads);
+  if (threads < 0)
+  {
+    print_error ("Error: --threads must be >= 0\n");
+    return 1;
+  }
+  sdau.setNumberOfThreads (static_cast<unsigned int> (threads));
 
   pcl::console::TicToc tt;
   tt.tic ();

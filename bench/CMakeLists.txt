@@ -11,3 +11,6 @@ target_compile_definitions(bench_control_skeleton PRIVATE SHAPE_DECOMP_SAMPLES_D
 # Fuzzy cuts on large meshes, direct and multi-resolution (issue 5, point 8).
 shape_decomp_app(bench_fuzzy_large SOURCES bench_fuzzy_large.cpp DEPENDS pcl_mesh_decomp pcl_decomp_common pcl_common)
 target_compile_definitions(bench_fuzzy_large PRIVATE SHAPE_DECOMP_PSB_DIR="${PROJECT_SOURCE_DIR}/../shared/psb")
+# SDAU segmentation at 10k, 100k and 1M points: stage times, memory, growth exponent (issue 7).
+shape_decomp_app(bench_sdau_segmentation SOURCES bench_sdau_segmentation.cpp DEPENDS pcl_sdau pcl_mesh_decomp)
+target_compile_definitions(bench_sdau_segmentation PRIVATE SHAPE_DECOMP_SAMPLES_DIR="${PROJECT_SOURCE_DIR}/samples")

@@ -20,3 +20,9 @@ target_sources(pcl_sdau PRIVATE
   src/skeleton_smoothing.cpp src/skeleton_simplification.cpp src/reeb_loops.cpp
   src/semantic_graph.cpp src/semantic_graph_io.cpp src/skeleton_pipeline.cpp
   src/sdau_skeleton.cpp)
+
+# Optional threads for the per-point steps of SDAUSegmentation (setNumberOfThreads).
+find_package(OpenMP COMPONENTS CXX)
+if(OpenMP_CXX_FOUND)
+  target_link_libraries(pcl_sdau PRIVATE OpenMP::OpenMP_CXX)
+endif()

@@ -2,6 +2,7 @@
  * SPDX-License-Identifier: BSD-3-Clause
  */
 #include <pcl/segmentation/sdau/knn_graph.h>
+#include <pcl/segmentation/sdau/thread_count.h>
 
 #include <algorithm>
 #include <cmath>
@@ -13,36 +14,71 @@ namespace sdau
 
 pcl::decomp::CsrGraph
 buildKnnGraph (const std::vector<pcl::Indices>& neighbours,
-               const std::vector<std::vector<float>>& sqr_distances, double max_distance)
+               const std::vector<std::vector<float>>& sqr_distances, double max_distance,
+               unsigned int threads)
 {
   const std::size_t n = neighbours.size ();
   const double max_sqr = max_distance > 0.0 ? max_distance * max_distance : -1.0;
-  std::vector<pcl::decomp::WeightedArc> arcs;
+  auto kept = [&] (std::size_t i, std::size_t j) {
+    const pcl::index_t t = neighbours[i][j];
+    if (t == static_cast<pcl::index_t> (i) || t < 0 || static_cast<std::size_t> (t) >= n)
+      return false;
+    const double d2 = sqr_distances[i][j];
+    return std::isfinite (d2) && !(max_sqr > 0.0 && d2 > max_sqr);
+  };
+  // Each kept pair goes into both rows; counting first fills the rows in place, without
+  // a global sort of all arcs (the kNN is not symmetric, so rows may hold a pair twice).
+  std::vector<pcl::index_t> offsets (n + 1, 0);
   for (std::size_t i = 0; i < n; ++i)
     for (std::size_t j = 0; j < neighbours[i].size (); ++j)
+      if (kept (i, j))
+      {
+        ++offsets[i + 1];
+        ++offsets[neighbours[i][j] + 1];
+      }
+  for (std::size_t v = 0; v < n; ++v)
+    offsets[v + 1] += offsets[v];
+  std::vector<std::pair<pcl::index_t, double>> rows (offsets[n]);
+  {
+    std::vector<pcl::index_t> fill (offsets.begin (), offsets.end () - 1);
+    for (std::size_t i = 0; i < n; ++i)
+      for (std::size_t j = 0; j < neighbours[i].size (); ++j)
+        if (kept (i, j))
+        {
+          const pcl::index_t t = neighbours[i][j];
+          const double w = std::sqrt (static_cast<double> (sqr_distances[i][j]));
+          rows[fill[i]++] = {t, w};
+          rows[fill[t]++] = {static_cast<pcl::index_t> (i), w};
+        }
+  }
+  // Sort and deduplicate each row; the two copies of a pair have the same length.
+  std::vector<pcl::index_t> row_size (n, 0);
+  threads = threadCount (threads);
+#pragma omp parallel for num_threads (threads) schedule (static)
+  for (std::ptrdiff_t v = 0; v < static_cast<std::ptrdiff_t> (n); ++v)
+  {
+    const auto first = rows.begin () + offsets[v], last = rows.begin () + offsets[v + 1];
+    std::sort (first, last, [] (const auto& a, const auto& b) {
+      return a.first != b.first ? a.first < b.first : a.second < b.second;
+    });
+    row_size[v] = static_cast<pcl::index_t> (
+        std::unique (first, last,
+                     [] (const auto& a, const auto& b) { return a.first == b.first; }) -
+        first);
+  }
+  std::vector<pcl::index_t> csr_offsets (n + 1, 0);
+  for (std::size_t v = 0; v < n; ++v)
+    csr_offsets[v + 1] = csr_offsets[v] + row_size[v];
+  std::vector<pcl::index_t> targets (csr_offsets[n]);
+  std::vector<double> weights (csr_offsets[n]);
+  for (std::size_t v = 0; v < n; ++v)
+    for (pcl::index_t a = 0; a < row_size[v]; ++a)
     {
-      const pcl::index_t t = neighbours[i][j];
-      if (t == static_cast<pcl::index_t> (i) || t < 0 || static_cast<std::size_t> (t) >= n)
-        continue;
-      const double d2 = sqr_distances[i][j];
-      if (!std::isfinite (d2) || (max_sqr > 0.0 && d2 > max_sqr))
-        continue;
-      const double w = std::sqrt (d2);
-      arcs.push_back ({static_cast<pcl::index_t> (i), t, w});
-      arcs.push_back ({t, static_cast<pcl::index_t> (i), w});
+      targets[csr_offsets[v] + a] = rows[offsets[v] + a].first;
+      weights[csr_offsets[v] + a] = rows[offsets[v] + a].second;
     }
-  // kNN is not symmetric: a pair found from both ends must still give one arc per direction.
-  std::sort (arcs.begin (), arcs.end (),
-             [] (const pcl::decomp::WeightedArc& a, const pcl::decomp::WeightedArc& b) {
-               return a.source != b.source ? a.source < b.source : a.target < b.target;
-             });
-  arcs.erase (std::unique (arcs.begin (), arcs.end (),
-                           [] (const pcl::decomp::WeightedArc& a,
-                               const pcl::decomp::WeightedArc& b) {
-                             return a.source == b.source && a.target == b.target;
-                           }),
-              arcs.end ());
-  return pcl::decomp::CsrGraph (n, std::move (arcs), false);
+  return pcl::decomp::CsrGraph (std::move (csr_offsets), std::move (targets),
+                                std::move (weights));
 }
 
 double

@@ -2,6 +2,7 @@
  * SPDX-License-Identifier: BSD-3-Clause
  */
 #include <pcl/segmentation/sdau/normal_orientation.h>
+#include <pcl/segmentation/sdau/thread_count.h>
 
 #include <cmath>
 #include <queue>
@@ -14,7 +15,8 @@ namespace sdau
 
 void
 orientNormalsOutward (const pcl::PointCloud<pcl::PointXYZ>& points,
-                      const pcl::decomp::CsrGraph& graph, pcl::PointCloud<pcl::Normal>& normals)
+                      const pcl::decomp::CsrGraph& graph, pcl::PointCloud<pcl::Normal>& normals,
+                      unsigned int threads)
 {
   const std::size_t n = points.size ();
   if (normals.size () != n || graph.numNodes () != n)
@@ -54,6 +56,20 @@ orientNormalsOutward (const pcl::PointCloud<pcl::PointXYZ>& points,
     d /= len;
     return Eigen::Vector3f (nu - 2.0f * nu.dot (d) * d);
   };
+  // Arc weights 1 - |transported . n_v| do not change when either normal flips, so they
+  // are computed once, independently per arc, before the tree is grown.
+  const auto num_arcs = static_cast<std::ptrdiff_t> (graph.targets ().size ());
+  std::vector<double> arc_weight (num_arcs);
+  threads = threadCount (threads);
+#pragma omp parallel for num_threads (threads) schedule (static)
+  for (std::ptrdiff_t u = 0; u < static_cast<std::ptrdiff_t> (n); ++u)
+    for (pcl::index_t a = graph.begin (u); a < graph.end (u); ++a)
+    {
+      const pcl::index_t v = graph.target (a);
+      const double c = std::abs (transported (static_cast<pcl::index_t> (u), v)
+                                     .dot (normals[v].getNormalVector3fMap ()));
+      arc_weight[a] = 1.0 - c;
+    }
   // Prim's algorithm from the lowest index of each component: deterministic.
   using Entry = std::tuple<double, pcl::index_t, pcl::index_t>; // weight, node, parent
   std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> heap;
@@ -78,8 +94,7 @@ orientNormalsOutward (const pcl::PointCloud<pcl::PointXYZ>& points,
         const pcl::index_t v = graph.target (a);
         if (done[v])
           continue;
-        const double c = std::abs (transported (u, v).dot (normals[v].getNormalVector3fMap ()));
-        heap.emplace (1.0 - c, v, u);
+        heap.emplace (arc_weight[a], v, u);
       }
     }
   }

@@ -2,9 +2,12 @@
  * SPDX-License-Identifier: BSD-3-Clause
  */
 #include <pcl/segmentation/sdau/normal_variation.h>
+#include <pcl/segmentation/sdau/thread_count.h>
 
 #include <pcl/common/centroid.h>
 #include <pcl/common/eigen.h>
+
+#include <algorithm>
 
 namespace pcl
 {
@@ -14,12 +17,16 @@ namespace sdau
 void
 computeNormalVariation (const pcl::PointCloud<pcl::PointXYZ>& points,
                         const std::vector<pcl::Indices>& neighbours,
-                        std::vector<float>& variation, std::vector<float>& variance)
+                        std::vector<float>& variation, std::vector<float>& variance,
+                        unsigned int threads)
 {
   const std::size_t n = points.size ();
   variation.assign (n, 0.0f);
   variance.assign (n, 0.0f);
-  for (std::size_t i = 0; i < n && i < neighbours.size (); ++i)
+  const auto m = static_cast<std::ptrdiff_t> (std::min (n, neighbours.size ()));
+  threads = threadCount (threads);
+#pragma omp parallel for num_threads (threads) schedule (static)
+  for (std::ptrdiff_t i = 0; i < m; ++i)
   {
     if (neighbours[i].size () < 3)
       continue;
@@ -32,7 +39,8 @@ computeNormalVariation (const pcl::PointCloud<pcl::PointXYZ>& points,
     const float sum = eigenvalues.sum ();
     variation[i] = sum > 0.0f ? std::max (0.0f, eigenvalues (0)) / sum : 0.0f;
   }
-  for (std::size_t i = 0; i < n && i < neighbours.size (); ++i)
+#pragma omp parallel for num_threads (threads) schedule (static)
+  for (std::ptrdiff_t i = 0; i < m; ++i)
   {
     if (neighbours[i].empty ())
       continue;
@@ -42,8 +50,8 @@ computeNormalVariation (const pcl::PointCloud<pcl::PointXYZ>& points,
       s += variation[q];
       s2 += double (variation[q]) * variation[q];
     }
-    const double m = s / neighbours[i].size ();
-    variance[i] = static_cast<float> (std::max (0.0, s2 / neighbours[i].size () - m * m));
+    const double mean = s / neighbours[i].size ();
+    variance[i] = static_cast<float> (std::max (0.0, s2 / neighbours[i].size () - mean * mean));
   }
 }
 

@@ -11,6 +11,7 @@
 #include <pcl/segmentation/sdau/normal_orientation.h>
 #include <pcl/segmentation/sdau/normal_variation.h>
 #include <pcl/segmentation/sdau/region_merging.h>
+#include <pcl/segmentation/sdau/thread_count.h>
 
 #include <pcl/features/cubic_curvature_estimation.h>
 #include <pcl/features/normal_3d.h>
@@ -100,7 +101,8 @@ runPipeline (const pcl::PointCloud<pcl::PointXYZ>& points,
   const double max_distance = par.max_neighbour_distance_factor > 0.0
                                   ? par.max_neighbour_distance_factor * s
                                   : 3.0 * medianNeighbourhoodRadius (sqr_distances);
-  res.graph = buildKnnGraph (neighbours, sqr_distances, max_distance);
+  const unsigned int threads = threadCount (par.threads);
+  res.graph = buildKnnGraph (neighbours, sqr_distances, max_distance, threads);
   res.timings.knn = clock.lap ();
 
   // 2. Normals.
@@ -109,24 +111,35 @@ runPipeline (const pcl::PointCloud<pcl::PointXYZ>& points,
     res.normals = *input_normals;
   else
   {
-    pcl::NormalEstimation<pcl::PointXYZ, pcl::Normal> estimation;
-    for (std::size_t i = 0; i < n; ++i)
+    // What pcl::NormalEstimation::computePointNormal does, with the covariance local to
+    // the iteration so that the points can be shared among threads.
+#pragma omp parallel for num_threads (threads) schedule (static)
+    for (std::ptrdiff_t i = 0; i < static_cast<std::ptrdiff_t> (n); ++i)
     {
       pcl::Normal& nrm = res.normals[i];
-      if (!estimation.computePointNormal (points, neighbours[i], nrm.normal_x, nrm.normal_y,
-                                          nrm.normal_z, nrm.curvature))
-        nrm.normal_x = nrm.normal_y = nrm.normal_z = std::numeric_limits<float>::quiet_NaN ();
+      EIGEN_ALIGN16 Eigen::Matrix3f covariance;
+      Eigen::Vector4f centroid;
+      if (neighbours[i].size () < 3 ||
+          pcl::computeMeanAndCovarianceMatrix (points, neighbours[i], covariance, centroid) == 0)
+      {
+        nrm.normal_x = nrm.normal_y = nrm.normal_z = nrm.curvature =
+            std::numeric_limits<float>::quiet_NaN ();
+        continue;
+      }
+      pcl::solvePlaneParameters (covariance, nrm.normal_x, nrm.normal_y, nrm.normal_z,
+                                 nrm.curvature);
     }
   }
   if (par.orient_normals || !input_normals)
-    orientNormalsOutward (points, res.graph, res.normals);
+    orientNormalsOutward (points, res.graph, res.normals, threads);
   res.timings.normals = clock.lap ();
 
   // 3-4. Curvature and normal variation.
   {
     pcl::CubicCurvatureEstimation<pcl::PointXYZ, pcl::Normal> cubic;
     res.curvatures.resize (n);
-    for (std::size_t i = 0; i < n; ++i)
+#pragma omp parallel for num_threads (threads) schedule (static)
+    for (std::ptrdiff_t i = 0; i < static_cast<std::ptrdiff_t> (n); ++i)
     {
       float k1, k2;
       Eigen::Vector3f dir;
@@ -140,7 +153,7 @@ runPipeline (const pcl::PointCloud<pcl::PointXYZ>& points,
       c.pc1 = k1;
       c.pc2 = k2;
     }
-    computeNormalVariation (points, neighbours, res.variation, res.variation_variance);
+    computeNormalVariation (points, neighbours, res.variation, res.variation_variance, threads);
   }
   res.timings.curvature = clock.lap ();
 
@@ -160,7 +173,8 @@ runPipeline (const pcl::PointCloud<pcl::PointXYZ>& points,
       {
         projectToPlane (points, principalPlane (points, view), projected);
         const pcl::Indices contour =
-            findContourPoints (projected, static_cast<float> (par.contour_radius_factor * s));
+            findContourPoints (projected, static_cast<float> (par.contour_radius_factor * s),
+                               threads);
         res.timings.contour += clock.lap ();
         const pcl::Indices hull = findHullPoints (
             projected, contour, static_cast<float> (par.hull_tolerance_factor * s));

@@ -10,6 +10,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstring>
 #include <filesystem>
 #include <limits>
 
@@ -167,6 +168,46 @@ TEST (SDAUSegmentation, Deterministic)
   const Result a = segment (shape.cloud);
   const Result b = segment (shape.cloud);
   EXPECT_EQ (a.labels, b.labels);
+}
+
+TEST (SDAUSegmentation, SameResultWithOneAndTwoThreads)
+{
+  // Noise makes many points borderline, so any dependence on the thread count would show.
+  const auto shape = sdau_test::sampleUnion (sdau_test::humanoidParts (), 12000, 3, 0.005);
+  std::vector<pcl::SDAUSegmentation<pcl::PointXYZ>> runs (3);
+  const unsigned int threads[] = {1, 2, 0};
+  std::vector<std::vector<pcl::PointIndices>> parts (3);
+  for (int r = 0; r < 3; ++r)
+  {
+    runs[r].setNumberOfThreads (threads[r]);
+    EXPECT_EQ (runs[r].getNumberOfThreads (), threads[r]);
+    runs[r].setInputCloud (shape.cloud);
+    runs[r].segment (parts[r]);
+    ASSERT_FALSE (parts[r].empty ());
+  }
+  for (int r = 1; r < 3; ++r)
+  {
+    EXPECT_EQ (runs[r].getPointLabels (), runs[0].getPointLabels ()) << threads[r];
+    EXPECT_EQ (parts[r].size (), parts[0].size ());
+    EXPECT_EQ (runs[r].getMarkers (), runs[0].getMarkers ());
+    EXPECT_EQ (runs[r].getContourPoints (), runs[0].getContourPoints ());
+    EXPECT_EQ (runs[r].getNormalVariation (), runs[0].getNormalVariation ());
+    EXPECT_EQ (runs[r].getKnnGraph ().targets (), runs[0].getKnnGraph ().targets ());
+    EXPECT_EQ (runs[r].getKnnGraph ().weights (), runs[0].getKnnGraph ().weights ());
+    // Bit for bit: the per-point steps must not depend on how the points are shared out.
+    const auto& c0 = runs[0].getCurvatures ();
+    const auto& c1 = runs[r].getCurvatures ();
+    const auto& n0 = runs[0].getNormals ();
+    const auto& n1 = runs[r].getNormals ();
+    ASSERT_EQ (c0.size (), c1.size ());
+    ASSERT_EQ (n0.size (), n1.size ());
+    std::size_t differing = 0;
+    for (std::size_t i = 0; i < c0.size (); ++i)
+      differing += std::memcmp (&c0[i].pc1, &c1[i].pc1, sizeof (float)) != 0 ||
+                   std::memcmp (&c0[i].pc2, &c1[i].pc2, sizeof (float)) != 0 ||
+                   std::memcmp (n0[i].normal, n1[i].normal, 3 * sizeof (float)) != 0;
+    EXPECT_EQ (differing, 0u) << threads[r];
+  }
 }
 
 TEST (SDAUSegmentation, IndicesRestrictTheInput)

@@ -239,6 +239,17 @@ public:
   double
   getMinPartFraction () const { return min_part_fraction_; }
 
+  /** \brief Threads for the per-point steps (kNN queries, normals, cubic fit, normal
+    * variation, contour test): 1 (default), or 0 = automatic (OpenMP's choice). The result
+    * does not depend on the number of threads. Without OpenMP the steps run on one thread.
+    * With more than one thread the search method is queried concurrently, which PCL's
+    * search classes allow (pcl::NormalEstimationOMP relies on it too). */
+  void
+  setNumberOfThreads (unsigned int threads) { threads_ = threads; }
+
+  unsigned int
+  getNumberOfThreads () const { return threads_; }
+
   /** \brief User markers (input cloud indices); when non-empty they replace the computed
     * ones, as the paper allows. */
   void
@@ -339,6 +350,7 @@ private:
   double variation_threshold_ = 0.34;
   double merge_concave_fraction_ = 0.5;
   double min_part_fraction_ = 0.01;
+  unsigned int threads_ = 1;
   pcl::Indices user_markers_;
 
   std::vector<int> labels_;

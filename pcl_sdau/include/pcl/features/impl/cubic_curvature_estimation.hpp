@@ -48,8 +48,11 @@ pcl::CubicCurvatureEstimation<PointInT, PointNT, PointOutT>::computePointCurvatu
   using Row = Eigen::Matrix<double, 7, 1>;
   Eigen::Matrix<double, 7, 7> ata = Eigen::Matrix<double, 7, 7>::Zero ();
   Row atb = Row::Zero ();
+  // Only the lower triangle is accumulated: the LDLT below reads no other.
   auto addRow = [&] (const Row& a, double b) {
-    ata.noalias () += a * a.transpose ();
+    for (int c = 0; c < 7; ++c)
+      for (int r = c; r < 7; ++r)
+        ata (r, c) += a (r) * a (c);
     atb += a * b;
   };
   for (const auto q : neighbours)

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <pcl/segmentation/sdau_segmentation.h>
+#include <pcl/segmentation/sdau/thread_count.h>
 
 #include <pcl/console/print.h>
 #include <pcl/common/point_tests.h>
@@ -147,7 +148,10 @@ pcl::SDAUSegmentation<PointT>::segment (std::vector<pcl::PointIndices>& parts)
   search_->setInputCloud (input_, indices_);
   std::vector<pcl::Indices> neighbours (n);
   std::vector<std::vector<float>> sqr_distances (n);
-  for (std::size_t i = 0; i < n; ++i)
+  // Queries are independent and the search is only read: PCL's OMP features share it too.
+  const unsigned int threads = sdau::threadCount (threads_);
+#pragma omp parallel for num_threads (threads) schedule (static)
+  for (std::ptrdiff_t i = 0; i < static_cast<std::ptrdiff_t> (n); ++i)
   {
     search_->nearestKSearch ((*input_)[processed_[i]], k + 1, neighbours[i], sqr_distances[i]);
     for (auto& q : neighbours[i])
@@ -203,6 +207,7 @@ pcl::SDAUSegmentation<PointT>::segment (std::vector<pcl::PointIndices>& parts)
   par.core_marker = core_marker_;
   par.merge_concave_fraction = merge_concave_fraction_;
   par.min_part_fraction = min_part_fraction_;
+  par.threads = threads_;
   sdau::PipelineResults res;
   if (!sdau::runPipeline (work, neighbours, sqr_distances, input_normals_ ? &work_normals : nullptr,
                           work_markers, par, res))

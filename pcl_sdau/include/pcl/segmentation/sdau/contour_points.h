@@ -41,13 +41,16 @@ projectToPlane (const pcl::PointCloud<pcl::PointXYZ>& points, const ProjectionPl
   * A point p is on the contour when, for some neighbour q with |pq| <= 2r, one of the two
   * circles of radius r through p and q holds no other point (an alpha-shape test with
   * alpha = r). Points coincident with p are ignored. A uniform grid of cell 2r finds the
-  * candidates, so the cost is O(n m) for m points within 2r.
+  * candidates; interior points are told apart in O(m) by the angular cover of the excluded
+  * circle centres, the rest by the full O(m^2) test, m the points within 2r.
   * \param[in] projected planar points (z ignored)
   * \param[in] radius the circle radius r (> 0), typically a few point spacings
+  * \param[in] threads threads for the per-point test (0 = automatic); same result
   * \return indices of the contour points, increasing
   */
 pcl::Indices
-findContourPoints (const pcl::PointCloud<pcl::PointXYZ>& projected, float radius);
+findContourPoints (const pcl::PointCloud<pcl::PointXYZ>& projected, float radius,
+                   unsigned int threads = 1);
 
 } // namespace sdau
 } // namespace pcl

@@ -18,12 +18,14 @@ namespace sdau
   *            point itself may appear and is skipped)
   * \param[in] sqr_distances the matching squared distances
   * \param[in] max_distance arcs longer than this are dropped (<= 0: no bound)
+  * \param[in] threads threads for sorting the rows (0 = automatic); the graph is the same
   * \return a CsrGraph with one arc per direction of each kept pair, weighted by Euclidean
   *         length; duplicate points give arcs of length 0
   */
 pcl::decomp::CsrGraph
 buildKnnGraph (const std::vector<pcl::Indices>& neighbours,
-               const std::vector<std::vector<float>>& sqr_distances, double max_distance);
+               const std::vector<std::vector<float>>& sqr_distances, double max_distance,
+               unsigned int threads = 1);
 
 /** \brief Mean distance of a point to its nearest distinct neighbour (the point spacing).
   * Coincident points are ignored; returns 0 when no point has a distinct neighbour. */

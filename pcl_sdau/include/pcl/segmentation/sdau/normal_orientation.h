@@ -25,10 +25,12 @@ namespace sdau
   * \param[in] points the point positions
   * \param[in] graph neighbourhood graph over the points (e.g. buildKnnGraph)
   * \param[in,out] normals one normal per point
+  * \param[in] threads threads for the arc weights (0 = automatic); same result
   */
 void
 orientNormalsOutward (const pcl::PointCloud<pcl::PointXYZ>& points,
-                      const pcl::decomp::CsrGraph& graph, pcl::PointCloud<pcl::Normal>& normals);
+                      const pcl::decomp::CsrGraph& graph, pcl::PointCloud<pcl::Normal>& normals,
+                      unsigned int threads = 1);
 
 } // namespace sdau
 } // namespace pcl

@@ -22,11 +22,13 @@ namespace sdau
   * \param[in] neighbours one neighbour list per point (into points)
   * \param[out] variation k_p, one value per point (0 for fewer than 3 neighbours)
   * \param[out] variance V_kp, one value per point
+  * \param[in] threads threads for the per-point work (0 = automatic); same result
   */
 void
 computeNormalVariation (const pcl::PointCloud<pcl::PointXYZ>& points,
                         const std::vector<pcl::Indices>& neighbours,
-                        std::vector<float>& variation, std::vector<float>& variance);
+                        std::vector<float>& variation, std::vector<float>& variance,
+                        unsigned int threads = 1);
 
 } // namespace sdau
 } // namespace pcl

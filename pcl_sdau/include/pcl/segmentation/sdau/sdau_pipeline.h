@@ -51,6 +51,7 @@ struct PipelineParameters
   double variation_threshold = 0.34;
   double merge_concave_fraction = 0.5;
   double min_part_fraction = 0.01;
+  unsigned int threads = 1; ///< 0 = automatic
 };
 
 /** \brief Everything the pipeline computes; per-point arrays are in the order of points. */
