@@ -9,3 +9,4 @@ endfunction()
 
 shape_decomp_fuzzer(fuzz_off_reader fuzz_off_reader.cpp pcl_mesh_decomp)
 shape_decomp_fuzzer(fuzz_label_reader fuzz_label_reader.cpp pcl_decomp_common)
+shape_decomp_fuzzer(fuzz_mesh_pipeline fuzz_mesh_pipeline.cpp pcl_mesh_decomp)
