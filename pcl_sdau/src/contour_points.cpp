@@ -186,9 +186,11 @@ findContourPoints (const pcl::PointCloud<pcl::PointXYZ>& projected, float radius
 #pragma omp parallel num_threads (threads)
   {
     std::vector<std::pair<float, Eigen::Vector2f>> near;
+    // Cell by cell: the points of neighbouring cells stay in cache.
 #pragma omp for schedule (static)
-    for (std::ptrdiff_t i = 0; i < static_cast<std::ptrdiff_t> (n); ++i)
+    for (std::ptrdiff_t t = 0; t < static_cast<std::ptrdiff_t> (n); ++t)
     {
+      const pcl::index_t i = order[t];
       const Eigen::Vector2f p (projected[i].x, projected[i].y);
       int cx, cy;
       cellOf (projected[i], cx, cy);

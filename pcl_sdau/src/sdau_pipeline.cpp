@@ -11,6 +11,7 @@
 #include <pcl/segmentation/sdau/normal_orientation.h>
 #include <pcl/segmentation/sdau/normal_variation.h>
 #include <pcl/segmentation/sdau/region_merging.h>
+#include <pcl/segmentation/sdau/spatial_order.h>
 #include <pcl/segmentation/sdau/thread_count.h>
 
 #include <pcl/features/cubic_curvature_estimation.h>
@@ -102,6 +103,7 @@ runPipeline (const pcl::PointCloud<pcl::PointXYZ>& points,
                                   ? par.max_neighbour_distance_factor * s
                                   : 3.0 * medianNeighbourhoodRadius (sqr_distances);
   const unsigned int threads = threadCount (par.threads);
+  const std::vector<pcl::index_t> visit = spatialOrder (points);
   res.graph = buildKnnGraph (neighbours, sqr_distances, max_distance, threads);
   res.timings.knn = clock.lap ();
 
@@ -114,8 +116,9 @@ runPipeline (const pcl::PointCloud<pcl::PointXYZ>& points,
     // What pcl::NormalEstimation::computePointNormal does, with the covariance local to
     // the iteration so that the points can be shared among threads.
 #pragma omp parallel for num_threads (threads) schedule (static)
-    for (std::ptrdiff_t i = 0; i < static_cast<std::ptrdiff_t> (n); ++i)
+    for (std::ptrdiff_t t = 0; t < static_cast<std::ptrdiff_t> (n); ++t)
     {
+      const pcl::index_t i = visit[t];
       pcl::Normal& nrm = res.normals[i];
       EIGEN_ALIGN16 Eigen::Matrix3f covariance;
       Eigen::Vector4f centroid;
@@ -139,8 +142,9 @@ runPipeline (const pcl::PointCloud<pcl::PointXYZ>& points,
     pcl::CubicCurvatureEstimation<pcl::PointXYZ, pcl::Normal> cubic;
     res.curvatures.resize (n);
 #pragma omp parallel for num_threads (threads) schedule (static)
-    for (std::ptrdiff_t i = 0; i < static_cast<std::ptrdiff_t> (n); ++i)
+    for (std::ptrdiff_t t = 0; t < static_cast<std::ptrdiff_t> (n); ++t)
     {
+      const pcl::index_t i = visit[t];
       float k1, k2;
       Eigen::Vector3f dir;
       cubic.computePointCurvatures (points[i].getVector3fMap (),

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <pcl/segmentation/sdau_segmentation.h>
+#include <pcl/segmentation/sdau/spatial_order.h>
 #include <pcl/segmentation/sdau/thread_count.h>
 
 #include <pcl/console/print.h>
@@ -101,7 +102,13 @@ pcl::SDAUSegmentation<PointT>::segment (std::vector<pcl::PointIndices>& parts)
   if (!validate ())
     return fail ();
   for (const auto i : *indices_)
-    if (!pcl::isXYZFinite ((*input_)[i]))
+    if (i < 0 || static_cast<std::size_t> (i) >= input_->size ())
+    {
+      PCL_ERROR ("%s index %d is outside the cloud of %zu points\n", where, static_cast<int> (i),
+                 input_->size ());
+      return fail ();
+    }
+    else if (!pcl::isXYZFinite ((*input_)[i]))
     {
       PCL_ERROR ("%s point %d is not finite; remove NaN points first "
                  "(pcl::removeNaNFromPointCloud)\n",
@@ -150,9 +157,11 @@ pcl::SDAUSegmentation<PointT>::segment (std::vector<pcl::PointIndices>& parts)
   std::vector<std::vector<float>> sqr_distances (n);
   // Queries are independent and the search is only read: PCL's OMP features share it too.
   const unsigned int threads = sdau::threadCount (threads_);
+  const std::vector<pcl::index_t> visit = sdau::spatialOrder (work);
 #pragma omp parallel for num_threads (threads) schedule (static)
-  for (std::ptrdiff_t i = 0; i < static_cast<std::ptrdiff_t> (n); ++i)
+  for (std::ptrdiff_t t = 0; t < static_cast<std::ptrdiff_t> (n); ++t)
   {
+    const pcl::index_t i = visit[t];
     search_->nearestKSearch ((*input_)[processed_[i]], k + 1, neighbours[i], sqr_distances[i]);
     for (auto& q : neighbours[i])
       q = to_work[q];
