@@ -55,6 +55,16 @@ contractSkeleton (const pcl::PointCloud<pcl::PointXYZ>& points,
   const int k = std::min<int> (par.neighbours, static_cast<int> (points.size ()));
   pcl::Indices nn;
   std::vector<float> d2;
+  // x is outside when it lies beyond the tangent plane of its nearest point (outward
+  // normals); outside, |W_F| only falls, so nothing else would stop the walk.
+  const auto outside = [&] (const Eigen::Vector3f& x) {
+    if (normals.empty () || nn.empty ())
+      return false;
+    const auto nearest = std::min_element (d2.begin (), d2.end ()) - d2.begin ();
+    const pcl::index_t q = nn[nearest];
+    const Eigen::Vector3f nq = normals[q].getNormalVector3fMap ();
+    return nq.allFinite () && (points[q].getVector3fMap () - x).dot (nq) < 0.0f;
+  };
   for (std::size_t i = 0; i < skeleton.size (); ++i)
   {
     const pcl::index_t s = skeleton.source[i];
@@ -83,7 +93,8 @@ contractSkeleton (const pcl::PointCloud<pcl::PointXYZ>& points,
       query (next, k, nn, d2);
       const Eigen::Vector3d next_force = repulsiveForce (points, next, nn);
       const double next_magnitude = next_force.norm ();
-      if (next_force.dot (force) < 0.0 || (magnitude < 0.5 * peak && !(next_magnitude < magnitude)))
+      if (next_force.dot (force) < 0.0 || (magnitude < 0.5 * peak && !(next_magnitude < magnitude)) ||
+          outside (next))
       {
         if (step <= par.step)
           break;

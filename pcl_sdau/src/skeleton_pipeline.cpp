@@ -18,6 +18,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <ctime>
 #include <limits>
 
@@ -120,7 +121,7 @@ runSkeletonPipeline (const pcl::PointCloud<pcl::PointXYZ>::ConstPtr& points_ptr,
 
   // 1. Centrality and O.
   res.centrality = estimateCentrality (graph, par.centrality_sources, par.centrality_seed,
-                                       &res.centrality_sources);
+                                       &res.centrality_sources, par.centrality_max_nodes, &points);
   res.core_point = findCorePoint (graph, res.centrality);
   res.timings.centrality = lap ();
   res.cpu_timings.centrality = cpu_lap;
@@ -142,16 +143,36 @@ runSkeletonPipeline (const pcl::PointCloud<pcl::PointXYZ>::ConstPtr& points_ptr,
   // 3. Contraction.
   res.contracted = res.initial;
   {
+    // The force needs the surface near x, not every point of a dense cloud: above
+    // force_max_points, every stride-th point is a force source. Far fewer points lie on the
+    // near-equidistant ring around a point on the axis, which is what makes a query there
+    // expensive.
+    const std::size_t stride =
+        par.force_max_points > 0 && n > par.force_max_points
+            ? (n + par.force_max_points - 1) / par.force_max_points
+            : 1;
+    pcl::PointCloud<pcl::PointXYZ>::Ptr sources (new pcl::PointCloud<pcl::PointXYZ>);
+    if (stride > 1)
+    {
+      sources->reserve (n / stride + 1);
+      for (std::size_t i = 0; i < n; i += stride)
+        sources->push_back (points[i]);
+    }
     pcl::KdTreeFLANN<pcl::PointXYZ> tree (false);
-    tree.setInputCloud (points_ptr);
-    const NeighbourQuery query = [&tree] (const Eigen::Vector3f& x, int k, pcl::Indices& nn,
-                                          std::vector<float>& d2) {
+    tree.setInputCloud (stride > 1 ? pcl::PointCloud<pcl::PointXYZ>::ConstPtr (sources) : points_ptr);
+    const NeighbourQuery query = [&tree, stride] (const Eigen::Vector3f& x, int k, pcl::Indices& nn,
+                                                  std::vector<float>& d2) {
       pcl::PointXYZ q (x.x (), x.y (), x.z ());
       tree.nearestKSearch (q, k, nn, d2);
+      if (stride > 1)
+        for (auto& i : nn)
+          i = static_cast<pcl::index_t> (i * stride);
     };
     ContractionParameters cp;
     cp.step = par.step_factor * spacing;
-    cp.push = par.push_factor * spacing;
+    // The push must clear the gaps of the sparser sources (spacing grows like sqrt (stride)
+    // on a surface), or a start point just below them slides out between two of them.
+    cp.push = par.push_factor * spacing * std::sqrt (static_cast<double> (stride));
     cp.neighbours = par.force_neighbours;
     cp.max_iterations = par.max_iterations;
     if (!contractSkeleton (points, res.normals, query, cp, res.contracted))

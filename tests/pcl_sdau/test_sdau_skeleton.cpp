@@ -6,6 +6,7 @@
  */
 #include "cloud_fixtures.h"
 
+#include <pcl/decomp/dijkstra.h>
 #include <pcl/decomp/label_io.h>
 #include <pcl/segmentation/sdau/centrality.h>
 #include <pcl/segmentation/sdau/knn_graph.h>
@@ -370,6 +371,106 @@ TEST (SDAUSkeleton, CentralitySamplingErrorIsSmall)
   }
   // The exact core lies in the ball at the centre (radius 0.4).
   EXPECT_LT ((*c.cloud)[exact_core].getVector3fMap ().norm (), 0.45f);
+
+  // Large clouds: the same quadrature on a coarse graph of Voronoi cells (one cell per 8 and
+  // per 16 points here, as for 160k and 320k points with the default of 20000 cells), with
+  // straight seed-to-seed arcs (positions given) and with arcs through the cells.
+  for (const bool straight : {true, false})
+    for (const std::size_t max_nodes : {188, 94})
+    {
+      pcl::Indices sources;
+      const auto f = pcl::sdau::estimateCentrality (graph, 8, 0, &sources, max_nodes,
+                                                    straight ? c.cloud.get () : nullptr);
+      ASSERT_EQ (f.size (), exact.size ());
+      EXPECT_EQ (sources.size (), 8u);
+      mean = 0.0;
+      for (std::size_t i = 0; i < f.size (); ++i)
+        mean += std::abs (f[i] - exact[i]) / exact[i] / f.size ();
+      const auto core = pcl::sdau::findCorePoint (graph, f);
+      std::printf ("centrality on %zu cells (%s arcs), 8 sources: mean relative error %.4f, "
+                   "estimate's O has exact f %.4g (exact minimum %.4g), |O| %.3f\n",
+                   max_nodes, straight ? "straight" : "through-cell", mean, exact[core],
+                   exact[exact_core], (*c.cloud)[core].getVector3fMap ().norm ());
+      EXPECT_LT ((*c.cloud)[core].getVector3fMap ().norm (), 0.45f) << max_nodes << " cells";
+      if (straight)
+      {
+        EXPECT_LT (exact[core], 1.05 * exact[exact_core]) << max_nodes << " cells";
+        EXPECT_LT (mean, 0.2) << max_nodes << " cells";
+      }
+    }
+}
+
+TEST (SDAUSkeleton, CoarseGraphCellsPartitionTheGraph)
+{
+  const auto c = sdau_test::sampleUnion (sdau_test::starParts (), 1500, 2);
+  pcl::KdTreeFLANN<pcl::PointXYZ> tree;
+  tree.setInputCloud (c.cloud);
+  std::vector<pcl::Indices> nn (c.cloud->size ());
+  std::vector<std::vector<float>> d2 (c.cloud->size ());
+  for (std::size_t i = 0; i < c.cloud->size (); ++i)
+    tree.nearestKSearch ((*c.cloud)[i], 11, nn[i], d2[i]);
+  const auto graph = pcl::sdau::buildKnnGraph (nn, d2, 0.0);
+  const auto coarse = pcl::sdau::coarsenGraph (graph, 10); // arcs through the cells
+  ASSERT_EQ (coarse.seeds.size (), 150u);
+  ASSERT_EQ (coarse.graph.numNodes (), 150u);
+  double mass = 0.0;
+  for (const double m : coarse.mass)
+    mass += m;
+  EXPECT_EQ (mass, 1500.0);
+  for (std::size_t c_id = 0; c_id < coarse.seeds.size (); ++c_id)
+  {
+    EXPECT_EQ (coarse.cell[coarse.seeds[c_id]], static_cast<pcl::index_t> (c_id));
+    EXPECT_EQ (coarse.seed_distance[coarse.seeds[c_id]], 0.0);
+  }
+  // Coarse distances bound the fine ones from above (paths through seeds).
+  pcl::decomp::DijkstraSearch fine (graph), rough (coarse.graph);
+  fine.run ({coarse.seeds[0]});
+  rough.run ({0});
+  std::vector<pcl::index_t> components;
+  EXPECT_EQ (pcl::decomp::connectedComponents (coarse.graph, components), 1u);
+  double ratio = 0.0;
+  for (std::size_t c_id = 1; c_id < coarse.seeds.size (); ++c_id)
+  {
+    const double d = fine.distance (coarse.seeds[c_id]);
+    EXPECT_GE (rough.distance (c_id), d - 1e-9);
+    ratio = std::max (ratio, rough.distance (c_id) / d);
+  }
+  EXPECT_LT (ratio, 2.0);
+}
+
+TEST (SDAUSkeleton, SparseForceSourcesKeepTheSkeletonInside)
+{
+  // A dense cloud: with the defaults (20000), the force comes from every other point and the
+  // centrality from a graph of one Voronoi cell per two points.
+  const auto parts = sdau_test::humanoidParts ();
+  const auto c = sdau_test::sampleUnion (parts, 40000, 11);
+  Extraction x;
+  ASSERT_EQ (x.getForceMaxPoints (), 20000u);
+  ASSERT_EQ (x.getCentralityMaxNodes (), 20000u);
+  ASSERT_TRUE (run (c, x));
+  const Skeleton& s = x.getContractedSkeleton ();
+  ASSERT_GT (s.size (), 50u);
+  double depth = 0.0;
+  for (std::size_t i = 0; i < s.size (); ++i)
+  {
+    const Eigen::Vector3d p = s.points[i].cast<double> ();
+    double best = -1e9;
+    for (const auto& part : parts)
+    {
+      const Eigen::Vector3d ab = part.b - part.a;
+      const double t =
+          std::clamp ((p - part.a).dot (ab) / std::max (1e-12, ab.squaredNorm ()), 0.0, 1.0);
+      best = std::max (best, part.r - (part.a + t * ab - p).norm ());
+    }
+    EXPECT_GT (best, 0.0) << "node " << i << " at " << s.points[i].transpose () << " (from "
+                          << x.getInitialSkeleton ().points[i].transpose () << ", normal "
+                          << x.getNormals ()[s.source[i]].getNormalVector3fMap ().transpose ()
+                          << ") outside";
+    depth += best / s.size ();
+  }
+  EXPECT_GT (depth, 0.05);
+  expectStar (x.getSemanticGraph (), 0, 5);
+  EXPECT_EQ (c.labels[x.getCorePoint ()], 0);
 }
 
 TEST (SDAUSkeleton, Deterministic)

@@ -108,15 +108,27 @@ public:
   getNumberOfNeighbours () const { return k_; }
 
   /** \brief Sources of the centrality estimate (default 8; <= 0: all points, exact and
-    * O(n^2 log n)). Each costs one Dijkstra run, the largest share of the time. Measured on a
-    * 1500-point star against the exact f: mean relative error of f 11 % (8 sources), 5 %
-    * (16), 0.5 % (64); the f of the estimated O within 1 % of the exact minimum in all three
-    * (test CentralitySamplingErrorIsSmall). */
+    * O(n^2 log n)). Each costs one Dijkstra run (on the coarse graph above
+    * getCentralityMaxNodes () points). Measured on a 1500-point star against the exact f
+    * (test CentralitySamplingErrorIsSmall): mean relative error of f 11 % (8 sources), 5 %
+    * (16), 0.5 % (64), the exact f of the estimated O within 1 % of the minimum; on a coarse
+    * graph of 188 or 94 cells (one per 8 or 16 points), 8 sources: 17 % and 13 %, O within
+    * 3 % and 1.2 % of the minimum, on the central ball in every case. */
   void
   setCentralitySources (int n) { par_.centrality_sources = n; }
 
   int
   getCentralitySources () const { return par_.centrality_sources; }
+
+  /** \brief Clouds of more points than this get their centrality on a coarse graph of about
+    * this many geodesic Voronoi cells (sdau/centrality.h, coarsenGraph): one full Dijkstra run
+    * plus the sources' runs on the coarse graph instead of one full run per source (default
+    * 20000; 0: never coarsen). */
+  void
+  setCentralityMaxNodes (std::size_t n) { par_.centrality_max_nodes = n; }
+
+  std::size_t
+  getCentralityMaxNodes () const { return par_.centrality_max_nodes; }
 
   /** \brief Seed of the centrality source sample (default 0). */
   void
@@ -145,6 +157,16 @@ public:
 
   int
   getForceNeighbours () const { return par_.force_neighbours; }
+
+  /** \brief Force sources at most: above this many points, every ceil(n / max)-th point
+    * pushes in W_F (default 20000; 0: all points). A query point on the medial axis is
+    * nearly equidistant from a whole ring of the surface, which a k-d tree must search;
+    * a sparser ring makes the contraction several times faster on dense clouds. */
+  void
+  setForceMaxPoints (std::size_t n) { par_.force_max_points = n; }
+
+  std::size_t
+  getForceMaxPoints () const { return par_.force_max_points; }
 
   /** \brief Contraction iterations per node at most (default 100; >= 1). */
   void

@@ -54,7 +54,9 @@ repulsiveForce (const pcl::PointCloud<pcl::PointXYZ>& points, const Eigen::Vecto
   * the pushes scale like h / (h^2 + r^2)) and is noisy on a random sample, so here the
   * iteration stops when |W_F| grows after it has fallen below half its peak (near the
   * balance), or when W_F turns around (the medial axis was crossed), or after
-  * max_iterations; the last position before the stop is kept. The step e is the finest
+  * max_iterations; the last position before the stop is kept. A step that would leave the
+  * shape (beyond the tangent plane of the nearest point, by its outward normal) counts as
+  * a crossing too: outside, |W_F| only falls and nothing else would stop the walk. The step e is the finest
   * one: a step starts at half the distance to the nearest point (at least e, which cannot
   * leave the shape) and is halved down to e when it passes the balance, so thick parts do
   * not need R / e iterations. Nodes are independent,

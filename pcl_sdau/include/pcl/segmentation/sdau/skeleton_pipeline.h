@@ -40,9 +40,11 @@ struct SkeletonParameters
 {
   int centrality_sources = 8;
   unsigned centrality_seed = 0;
+  std::size_t centrality_max_nodes = 20000;
   double step_factor = 0.5;
   double push_factor = 1.0;
   int force_neighbours = 24;
+  std::size_t force_max_points = 20000;
   int max_iterations = 100;
   double smoothing_angle = 0.5235987755982988; // 30 degrees
   int smoothing_passes = 20;
