@@ -38,6 +38,13 @@ printOptions ()
   print_info ("  --star-shaped           every patch of a split touches the central one (off)\n");
   print_info ("  --min-concavity C       undo cuts whose boundary concavity is below C, 0 off (default %g)\n",
               d.getMinBoundaryConcavity ());
+  print_info ("  --leaf-merge C          beyond the paper: merge leaves whose boundary concavity\n"
+              "                          (concave Ang_Dist / avg) is below C, at every level;\n"
+              "                          automatic k only; 0: off, the paper (default %g)\n", d.getLeafMergeConcavity ());
+  print_info ("  --leaf-merge-protrusion P  but keep a boundary whose length / sqrt (smaller\n"
+              "                          leaf area) is below P; 0 off (default %g)\n", d.getLeafMergeProtrusion ());
+  print_info ("  --no-split-components   paper's behaviour: a component whose top split comes out\n"
+              "                          whole stays one part (default: split with k = 2, 3, 4)\n");
   print_info ("  --soft-update           paper's probability-weighted representative update\n"
               "                          (default: hard, median of the faces each one wins)\n");
   print_info ("  --min-area F            merge parts below F x component area (default %g)\n", d.getMinPatchArea ());
@@ -80,6 +87,9 @@ run (int argc, char** argv, const std::shared_ptr<const pcl::mesh_decomp::Triang
   pcl::console::parse_argument (argc, argv, "--min-spread", spread);
   pcl::console::parse_argument (argc, argv, "--min-concavity", concavity);
   pcl::console::parse_argument (argc, argv, "--min-area", area);
+  double leaf_merge = d.getLeafMergeConcavity (), leaf_protrusion = d.getLeafMergeProtrusion ();
+  pcl::console::parse_argument (argc, argv, "--leaf-merge", leaf_merge);
+  pcl::console::parse_argument (argc, argv, "--leaf-merge-protrusion", leaf_protrusion);
 
   pcl::console::parse_argument (argc, argv, "--min-faces", faces);
   pcl::console::parse_argument (argc, argv, "--level", level);
@@ -97,6 +107,10 @@ run (int argc, char** argv, const std::shared_ptr<const pcl::mesh_decomp::Triang
   d.setMinBoundaryConcavity (concavity);
   d.setStarShaped (pcl::console::find_switch (argc, argv, "--star-shaped"));
   d.setMinPatchArea (area);
+  d.setLeafMergeConcavity (leaf_merge);
+  d.setLeafMergeProtrusion (leaf_protrusion);
+  if (pcl::console::find_switch (argc, argv, "--no-split-components"))
+    d.setSplitComponents (false);
   d.setHardRepresentativeUpdate (!pcl::console::find_switch (argc, argv, "--soft-update"));
   d.setMinPatchFaces (faces);
   d.setInputMesh (mesh);

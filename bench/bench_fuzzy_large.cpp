@@ -12,6 +12,8 @@
  */
 #include "bench_support.h"
 
+#include <pcl/decomp/label_io.h>
+
 #include <pcl/mesh_decomp/band_refinement.h>
 #include <pcl/mesh_decomp/dual_graph.h>
 #include <pcl/mesh_decomp/dual_graph_distance.h>
@@ -27,8 +29,11 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
+#include <map>
 #include <memory>
 #include <sstream>
 #include <string>
@@ -45,17 +50,55 @@ report (const char* what, const bench::Timing& t)
   std::fflush (stdout);
 }
 
-/** The mesh refined by edge subdivision to about `faces` faces (a copy when it has more). */
+/** Human segmentations of the base mesh, carried to the refined faces. */
+std::vector<std::vector<int>> humans;
+
+double
+randIndexError (const std::vector<int>& a, const std::vector<int>& b)
+{
+  std::map<std::pair<int, int>, double> joint;
+  std::map<int, double> ca, cb;
+  for (std::size_t i = 0; i < a.size (); ++i)
+  {
+    joint[{a[i], b[i]}] += 1;
+    ca[a[i]] += 1;
+    cb[b[i]] += 1;
+  }
+  auto pairs = [] (double x) { return x * (x - 1) / 2; };
+  double sj = 0, sa = 0, sb = 0;
+  for (const auto& j : joint)
+    sj += pairs (j.second);
+  for (const auto& x : ca)
+    sa += pairs (x.second);
+  for (const auto& x : cb)
+    sb += pairs (x.second);
+  return (sa + sb - 2 * sj) / pairs (static_cast<double> (a.size ()));
+}
+
+/** Mean 1-RI (faces counted, not areas) against the human segmentations; -1 without them. */
+double
+humanError (const std::vector<int>& labels)
+{
+  double sum = 0.0;
+  for (const auto& h : humans)
+    sum += randIndexError (h, labels);
+  return humans.empty () || labels.size () != humans.front ().size () ? -1.0 : sum / humans.size ();
+}
+
+/** The mesh refined by edge subdivision to about `faces` faces (a copy when it has more);
+  * parent receives the base face of every refined face. */
 std::shared_ptr<TriangleMesh>
-refined (const TriangleMesh& mesh, std::size_t faces)
+refined (const TriangleMesh& mesh, std::size_t faces, std::vector<pcl::index_t>& parent)
 {
   auto out = std::make_shared<TriangleMesh> (mesh);
+  parent.resize (mesh.numFaces ());
+  for (std::size_t f = 0; f < parent.size (); ++f)
+    parent[f] = static_cast<pcl::index_t> (f);
   if (faces <= mesh.numFaces ())
     return out;
   // Splitting every edge longer than sigma multiplies the faces by about (mean / sigma)^2;
   // the cap stops at the wanted count.
   const double sigma = pcl::mesh_decomp::meanEdgeLength (mesh) * std::sqrt (double (mesh.numFaces ()) / faces) * 0.8;
-  std::vector<pcl::index_t> parent;
   pcl::mesh_decomp::subdivideLongEdges (mesh, sigma, *out, parent, faces);
   return out;
 }
@@ -73,6 +116,10 @@ runWhole (const std::shared_ptr<const TriangleMesh>& mesh, int target)
   char what[96];
   std::snprintf (what, sizeof (what), "segment, target %d: %zu parts", target, parts.size ());
   report (what, t);
+  const double error = humanError (d.getFaceLabels ());
+  if (error >= 0.0)
+    std::printf ("    %-34s 1-RI %.3f against %zu human segmentations (faces counted)\n", "", error,
+                 humans.size ());
 }
 
 void
@@ -140,6 +187,8 @@ isolated (const std::function<void ()>& work)
   }
   int status = 0;
   waitpid (pid, &status, 0);
+  if (!WIFEXITED (status) || WEXITSTATUS (status) != 0)
+    std::printf ("    (child process failed: status %d)\n", status);
 }
 } // namespace
 
@@ -164,11 +213,36 @@ main (int argc, char** argv)
   std::printf ("bench_fuzzy_large: %s, %zu faces; multi-resolution target %d; one run each, each "
                "configuration in its own process\n",
                path.c_str (), base.numFaces (), target);
+  // PSB layout: off/<id>.off next to seg/<id>/<id>_<k>.seg.
+  const std::filesystem::path off_path (path);
+  const auto seg_dir = off_path.parent_path ().parent_path () / "seg" / off_path.stem ();
+  std::vector<std::vector<int>> base_humans;
+  std::error_code ec;
+  std::vector<std::filesystem::path> seg_files;
+  for (const auto& entry : std::filesystem::directory_iterator (seg_dir, ec))
+    if (entry.path ().extension () == ".seg")
+      seg_files.push_back (entry.path ());
+  std::sort (seg_files.begin (), seg_files.end ());
+  for (const auto& file : seg_files)
+  {
+    std::vector<int> labels;
+    if (pcl::decomp::readLabels (file.string (), labels, error) && labels.size () == base.numFaces ())
+      base_humans.push_back (std::move (labels));
+  }
   std::stringstream list (sizes);
   for (std::string item; std::getline (list, item, ',');)
   {
     const std::size_t want = std::stoul (item);
-    const std::shared_ptr<const TriangleMesh> mesh = refined (base, want);
+    std::vector<pcl::index_t> parent;
+    const std::shared_ptr<const TriangleMesh> mesh = refined (base, want, parent);
+    humans.clear ();
+    for (const auto& h : base_humans)
+    {
+      std::vector<int> carried (parent.size ());
+      for (std::size_t f = 0; f < parent.size (); ++f)
+        carried[f] = h[parent[f]];
+      humans.push_back (std::move (carried));
+    }
     std::printf ("%zu faces, %zu vertices (base RSS %.1f MB)\n", mesh->numFaces (), mesh->numVertices (),
                  bench::peakRssMb ());
     isolated ([&] { runWhole (mesh, 0); });

@@ -7,6 +7,7 @@
 #include <pcl/mesh_decomp/dual_graph_distance.h>
 #include <pcl/mesh_decomp/fuzzy_clustering.h>
 #include <pcl/mesh_decomp/fuzzy_regions.h>
+#include <pcl/mesh_decomp/leaf_merging.h>
 #include <pcl/mesh_decomp/mesh_topology.h>
 #include <pcl/mesh_decomp/min_cut_boundary.h>
 #include <pcl/mesh_decomp/patch_cleanup.h>
@@ -220,6 +221,20 @@ FuzzyCutDecomposition::segment (std::vector<pcl::PointIndices>& parts)
     double avg = 0.0, gap = 0.0;
     splitNode (task.node, node_forced, root_avg[task.component], root_gap[task.component], children,
                child_reps, avg, gap);
+    // Beyond the paper: a component whose automatic top-level split comes out whole (too
+    // little concave spread, or a representative on a crumb) is split with a given k = 2, 3,
+    // 4, unless it has no concave arc at all (a plane, a convex body).
+    if (split_components_ && depth == 0 && node_forced < 0 && children.size () < 2 &&
+        hierarchy_.node (task.node).faces.size () >= static_cast<std::size_t> (min_patch_faces_))
+    {
+      bool concave = false;
+      const auto& g = dual_->graph ();
+      for (const auto f : hierarchy_.node (task.node).faces)
+        for (auto a = g.begin (f); a < g.end (f) && !concave; ++a)
+          concave = dual_->concave (a) && dual_->dihedral (a) > 1e-4; // not rounding noise
+      for (int retry = 2; retry <= 4 && concave && children.size () < 2; ++retry)
+        splitNode (task.node, retry, -1.0, -1.0, children, child_reps, avg, gap);
+    }
     if (depth == 0)
     {
       root_avg[task.component] = avg;
@@ -241,6 +256,9 @@ FuzzyCutDecomposition::segment (std::vector<pcl::PointIndices>& parts)
     }
   }
 
+  // A given k fixes the parts: nothing is merged then.
+  if (k_ < 0 && leaf_merge_concavity_ > 0.0)
+    mergeWeakLeaves ();
   for (const auto leaf : hierarchy_.leaves ())
   {
     pcl::PointIndices part;
@@ -399,6 +417,24 @@ FuzzyCutDecomposition::splitNode (pcl::index_t node_id, int forced_k, double roo
   for (int p = 0; p < patches; ++p)
     if (child_reps[p] < 0)
       child_reps[p] = children[p].front ();
+}
+
+void
+FuzzyCutDecomposition::mergeWeakLeaves ()
+{
+  std::vector<double> strength, length;
+  mesh_decomp::leafBoundaryWeights (*mesh_, *topology_, *dual_, *distance_, strength, length);
+  std::vector<int> labels = hierarchy_.labels (-1);
+  if (mesh_decomp::mergeWeakLeafBoundaries (dual_->graph (), strength, length, geometry_->areas,
+                                            leaf_merge_concavity_, leaf_merge_protrusion_,
+                                            split_components_ ? 2 : 1, labels) == 0)
+    return;
+  // labels number the leaves in depth-first order, as hierarchy_.leaves () lists them.
+  const auto leaves = hierarchy_.leaves ();
+  std::vector<int> group (leaves.size (), -1);
+  for (std::size_t i = 0; i < leaves.size (); ++i)
+    group[i] = labels[hierarchy_.node (leaves[i]).faces.front ()];
+  hierarchy_ = mesh_decomp::mergeHierarchyLeaves (hierarchy_, group);
 }
 
 std::vector<int>

@@ -5,12 +5,16 @@
 
 #include <pcl/console/print.h>
 
+#include <Eigen/Geometry>
+
 #include <vtkCellArray.h>
 #include <vtkIdList.h>
 #include <vtkNew.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
+#include <vtkQuadricClustering.h>
 #include <vtkQuadricDecimation.h>
+#include <vtkSmartPointer.h>
 
 #include <algorithm>
 #include <cmath>
@@ -96,11 +100,66 @@ decimateMesh (const TriangleMesh& input, std::size_t target_faces, TriangleMesh&
   vtkNew<vtkPolyData> poly;
   poly->SetPoints (points);
   poly->SetPolys (polys);
-  vtkNew<vtkQuadricDecimation> decimation;
-  decimation->SetInputData (poly);
-  decimation->SetTargetReduction (1.0 - static_cast<double> (target_faces) / static_cast<double> (kept));
-  decimation->Update ();
-  vtkPolyData* result = decimation->GetOutput ();
+  // Far above the target, a linear-time pass of quadric vertex clustering (Lindstrom,
+  // "Out-of-core simplification of large polygonal models", SIGGRAPH 2000) first brings the
+  // mesh down to about clustering_factor x target: the edge collapses, O(m log m) with a
+  // large constant, then only run on that. The grid cells are smaller than the edges of the
+  // final mesh, so the shape the collapses see is the same.
+  vtkSmartPointer<vtkPolyData> start = poly.GetPointer ();
+  constexpr double clustering_factor = 4.0;
+  if (kept > 2 * clustering_factor * target_faces)
+  {
+    double area = 0.0;
+    Eigen::Vector3d lo = input.vertices.front (), hi = lo;
+    for (const auto& v : input.vertices)
+    {
+      lo = lo.cwiseMin (v);
+      hi = hi.cwiseMax (v);
+    }
+    for (const auto& f : input.faces)
+      area += 0.5 * (input.vertices[f[1]] - input.vertices[f[0]]).cross (input.vertices[f[2]] - input.vertices[f[0]]).norm ();
+    // About two triangles per occupied cell, and a surface crosses cells about 1.5 times
+    // its area over the cell face.
+    const double cell = std::sqrt (3.0 * area / (clustering_factor * target_faces));
+    if (cell > 0.0)
+    {
+      int divisions[3];
+      for (int d = 0; d < 3; ++d)
+        divisions[d] = std::max (1, static_cast<int> (std::ceil ((hi[d] - lo[d]) / cell)));
+      vtkNew<vtkQuadricClustering> clustering;
+      clustering->SetInputData (poly);
+      clustering->AutoAdjustNumberOfDivisionsOff ();
+      clustering->SetNumberOfDivisions (divisions);
+      clustering->Update ();
+      vtkPolyData* clustered = clustering->GetOutput ();
+      // Kept only when it did not undershoot: the collapses must still have work to do.
+      if (clustered->GetNumberOfPolys () > static_cast<vtkIdType> (1.5 * target_faces))
+      {
+        auto only_polys = vtkSmartPointer<vtkPolyData>::New ();
+        only_polys->SetPoints (clustered->GetPoints ());
+        only_polys->SetPolys (clustered->GetPolys ());
+        start = only_polys;
+      }
+    }
+  }
+  // The collapses stop early around the non-manifold edges that clustering leaves; a new
+  // pass, with its queue rebuilt, goes on (a few passes at most).
+  vtkSmartPointer<vtkPolyData> result = start;
+  for (int pass = 0; pass < 4; ++pass)
+  {
+    const double start_faces = static_cast<double> (result->GetNumberOfPolys ());
+    if (start_faces <= 1.1 * target_faces)
+      break;
+    vtkNew<vtkQuadricDecimation> decimation;
+    decimation->SetInputData (result);
+    decimation->SetTargetReduction (1.0 - static_cast<double> (target_faces) / start_faces);
+    decimation->Update ();
+    vtkSmartPointer<vtkPolyData> next = decimation->GetOutput ();
+    const bool progress = next->GetNumberOfPolys () < 0.95 * start_faces;
+    result = next;
+    if (!progress)
+      break;
+  }
 
   // Only the vertices that the output triangles use, in order of first use.
   std::vector<pcl::index_t> remap (static_cast<std::size_t> (result->GetNumberOfPoints ()), -1);

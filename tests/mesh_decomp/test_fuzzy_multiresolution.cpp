@@ -185,6 +185,13 @@ TEST (MeshDecimation, ReachesTheTargetAndKeepsTheShape)
   const double diagonal = pcl::mesh_decomp::boundingBoxDiagonal (fine);
   EXPECT_LT (oneSidedHausdorff (coarse, fine, 1500), 0.01 * diagonal);
   EXPECT_LT (oneSidedHausdorff (fine, coarse, 1500), 0.01 * diagonal);
+  // Far below: vertex clustering first, then the collapses; still the same shape.
+  TriangleMesh coarser;
+  ASSERT_TRUE (pcl::mesh_decomp::decimateMesh (fine, 1000, coarser));
+  EXPECT_LE (coarser.numFaces (), 1100u);
+  EXPECT_GE (coarser.numFaces (), 800u);
+  EXPECT_LT (oneSidedHausdorff (coarser, fine, 1500), 0.02 * diagonal);
+  EXPECT_LT (oneSidedHausdorff (fine, coarser, 1500), 0.02 * diagonal);
   // Fewer faces than the target: a copy.
   TriangleMesh same;
   ASSERT_TRUE (pcl::mesh_decomp::decimateMesh (mesh, 10000, same));

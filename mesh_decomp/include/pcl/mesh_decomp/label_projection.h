@@ -33,13 +33,13 @@ pointTriangleDistance (const Eigen::Vector3d& p, const Eigen::Vector3d& a, const
   * \param[in] coarse_component component id per coarse face (same ids as fine_component)
   * \param[out] closest per fine face, a coarse face of its component; -1 when that
   *             component has no coarse face
-  * \param[in] candidates centroids examined per face, >= 1 (default 8)
+  * \param[in] candidates centroids examined per face, >= 1 (default 4)
   * \return false (PCL_ERROR, closest empty) when the component arrays do not match the meshes
   */
 bool
 projectToClosestFaces (const TriangleMesh& fine, const std::vector<pcl::index_t>& fine_component,
                        const TriangleMesh& coarse, const std::vector<pcl::index_t>& coarse_component,
-                       std::vector<pcl::index_t>& closest, int candidates = 8);
+                       std::vector<pcl::index_t>& closest, int candidates = 4);
 
 } // namespace mesh_decomp
 } // namespace pcl

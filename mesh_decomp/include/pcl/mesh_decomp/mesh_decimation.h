@@ -20,7 +20,11 @@ namespace mesh_decomp
   * out of the input. The reduction is only approximate: the collapse stops early where no
   * valid collapse is left. The output may be non-manifold or split into more connected
   * pieces than the input; callers must not rely on its topology. Deterministic.
-  * O(m log m) in the number of input faces, O(m) memory.
+  * Meshes with more than 8 x target_faces faces first go through a linear-time pass of
+  * quadric vertex clustering (vtkQuadricClustering, Lindstrom 2000) to about 4 x
+  * target_faces, on a grid finer than the edges of the result; the edge collapses, whose
+  * cost dominates, then start from there. O(m) plus O(t log t) for t = 4 x target_faces
+  * (O(m log m) without the pre-pass), O(m) memory.
   * \param[in] input the mesh to simplify
   * \param[in] target_faces the wanted face count, >= 4
   * \param[out] output the simplified mesh (a copy of input when it has target_faces faces or

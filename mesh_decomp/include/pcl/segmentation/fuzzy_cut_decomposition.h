@@ -40,7 +40,10 @@ class DualGraphDistance;
   * 6. clean-up: connected patches, crumbs merged, optionally cuts across non-concave surface
   *    undone (patch_cleanup.h, O(m) per merge);
   * 7. recursion on every patch until a stopping condition holds (see the setters), giving a
-  *    tree (DecompositionHierarchy) whose leaves are the decomposition.
+  *    tree (DecompositionHierarchy) whose leaves are the decomposition;
+  * 8. beyond the paper, both switchable: a component whose top split comes out whole is split
+  *    with a given k (setSplitComponents), and leaves whose common boundary is not a concave
+  *    crease are merged (setLeafMergeConcavity, leaf_merging.h, O(m + p^3) on p leaves).
   *
   * Cost: no distance table is ever built. Every distance comes from a cached single-source
   * Dijkstra run on the patch's own dual subgraph, about k_max + 4 (iterations + 1) k runs per
@@ -160,6 +163,35 @@ public:
   bool getStarShaped () const { return star_shaped_; }
   double getMinBoundaryConcavity () const { return min_boundary_concavity_; }
 
+  /** \brief Beyond the paper: after the hierarchy (automatic k only), merge neighbouring
+    * leaves whose common boundary is weak, weakest first (pcl::mesh_decomp::
+    * mergeWeakLeafBoundaries): the edge-length-weighted mean over the boundary of Ang_Dist /
+    * avg(Ang_Dist) on concave arcs, 0 on convex ones, is below this value, and the boundary
+    * is not a short cut around a protrusion (setLeafMergeProtrusion). This undoes, at every
+    * level including the top one, cuts through smooth or convex surface (cup walls, table
+    * tops and rims, fish bodies); merged leaves hang under their lowest common ancestor.
+    * With setSplitComponents, a component keeps two leaves at least. 0 disables (the paper's
+    * behaviour). Default 2 (dev split, 1-RI with automatic k: off 0.225 (with the component
+    * split 0.223), on 0.186; 3 gives 0.186 with fewer parts). */
+  void setLeafMergeConcavity (double value) { leaf_merge_concavity_ = value; }
+  double getLeafMergeConcavity () const { return leaf_merge_concavity_; }
+
+  /** \brief A weak boundary is still kept when its length over the square root of the smaller
+    * leaf's area is below this (a limb or handle on a smooth joint; a cylinder of radius r
+    * and length h cut off gives sqrt (2 pi r / h)). 0: no boundary is protected. Default 2
+    * (dev split: 0 gives 0.196, 1.5 0.198, 2.5 0.189). */
+  void setLeafMergeProtrusion (double value) { leaf_merge_protrusion_ = value; }
+  double getLeafMergeProtrusion () const { return leaf_merge_protrusion_; }
+
+  /** \brief Beyond the paper: when the automatic top-level split of a component yields one
+    * patch (its concave dihedral spread is below the threshold, or a representative lands on
+    * a crumb that the clean-up removes), split it with a given k of 2, then 3, then 4, and
+    * recurse as usual; a component without any concave arc (a plane, a convex body) stays
+    * whole. No benchmark object is one part; one part scores 0.74 (1-RI) on the
+    * dev split's teddy 163 and bird 241. false is the paper's behaviour. Default true. */
+  void setSplitComponents (bool split) { split_components_ = split; }
+  bool getSplitComponents () const { return split_components_; }
+
   /** \brief Patches smaller than this fraction of their component's area are merged into a
     * neighbour (the crumbs that the Rand Index hardly sees). Default 0.01. */
   void setMinPatchArea (double fraction) { min_patch_area_ = fraction; }
@@ -174,8 +206,13 @@ public:
     * component decimated on its own); the labels are carried to the input faces through the
     * closest simplified face of the same component, and the cuts are recomputed on the input
     * inside a band around the carried boundaries. Every result (labels, hierarchy faces,
-    * representatives, fuzzy regions) is then on the input mesh. 0 disables; >= 100 otherwise.
-    * Default 0 (off): the direct decomposition is fast enough on the benchmark meshes. */
+    * representatives, fuzzy regions) is then on the input mesh; the face-count parameters
+    * (setMinPatchFaces) still count input faces. 0 disables; >= 100 otherwise. Default 0
+    * (off), by measurement: on the PSB dev split a target of 20000 (31 of 76 meshes above it)
+    * gives the same 1-RI (0.224 against 0.225) for 27 % more CPU, since decimation and
+    * projection cost as much as they save below about 100k faces; at 500k faces it takes a
+    * third of the direct CPU time and 60 % of its memory (bench_fuzzy_large). Set 20000 for
+    * meshes of 100k faces and more. */
   void setSimplificationTarget (int faces) { simplification_target_ = faces; }
   int getSimplificationTarget () const { return simplification_target_; }
 
@@ -212,6 +249,7 @@ private:
   void splitNode (pcl::index_t node, int forced_k, double root_avg_distance, double root_gap,
                   std::vector<std::vector<pcl::index_t>>& children,
                   std::vector<pcl::index_t>& child_reps, double& avg_distance, double& gap);
+  void mergeWeakLeaves ();
 
   TriangleMeshConstPtr mesh_;
   std::unique_ptr<pcl::mesh_decomp::MeshTopology> topology_;
@@ -234,6 +272,9 @@ private:
   double min_avg_distance_ = 0.1;
   double min_dihedral_spread_ = 0.35;
   double min_boundary_concavity_ = 2.0;
+  double leaf_merge_concavity_ = 2.0;
+  double leaf_merge_protrusion_ = 2.0;
+  bool split_components_ = true;
   bool star_shaped_ = false;
   bool hard_update_ = true;
   double min_patch_area_ = 0.01;

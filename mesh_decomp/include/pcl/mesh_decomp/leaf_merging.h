@@ -1,0 +1,71 @@
+/*
+ * SPDX-License-Identifier: BSD-3-Clause
+ */
+#pragma once
+
+#include <pcl/decomp/csr_graph.h>
+#include <pcl/mesh_decomp/dual_graph.h>
+#include <pcl/mesh_decomp/dual_graph_distance.h>
+#include <pcl/mesh_decomp/hierarchy.h>
+#include <pcl/mesh_decomp/mesh_topology.h>
+#include <pcl/mesh_decomp/triangle_mesh.h>
+
+#include <vector>
+
+namespace pcl
+{
+namespace mesh_decomp
+{
+
+/** \brief Merge neighbouring patches of a face labelling whose common boundary is weak.
+  *
+  * For each pair of neighbouring patches, over the dual arcs between them: the boundary
+  * length L (sum of length[arc]) and the length-weighted mean strength S (strength[arc],
+  * e.g. Ang_Dist / avg(Ang_Dist): high on concave creases, low on smooth or convex surface).
+  * A boundary is weak when S < min_strength, unless it is short around the smaller patch,
+  * L / sqrt(area of the smaller patch) < min_protrusion (a limb or handle on a smooth joint:
+  * the short-cut rule of part salience). Weak pairs are merged greedily, weakest first; the
+  * statistics of a merged patch are the sums of its members', so the order is re-evaluated
+  * after every merge (union-find over patches). min_protrusion = 0 never protects.
+  *
+  * \param[in] graph face dual graph (both arc directions present)
+  * \param[in] strength per arc, in arc order
+  * \param[in] length per arc: length of the shared mesh edge
+  * \param[in] area per node
+  * \param[in] min_strength merge below this mean strength
+  * \param[in] min_protrusion protect boundaries with L / sqrt(smaller area) below this
+  * \param[in] min_patches no merge leaves a connected component with fewer patches (>= 1)
+  * \param[in,out] labels one patch label per node (>= 0); merged patches take the label of
+  *   one of their members
+  * \return the number of merges
+  *
+  * O(m) to gather the boundaries, then O(p^2) per merge on the p patches.
+  */
+int
+mergeWeakLeafBoundaries (const pcl::decomp::CsrGraph& graph, const std::vector<double>& strength,
+                         const std::vector<double>& length, const std::vector<double>& area,
+                         double min_strength, double min_protrusion, int min_patches,
+                         std::vector<int>& labels);
+
+/** \brief Per dual arc, the boundary strength and length used by mergeWeakLeafBoundaries:
+  * Ang_Dist / avg(Ang_Dist) on concave arcs and 0 on convex ones (cuts along or across
+  * convex creases, a table's rim, are not where parts meet), and the shared edge's length.
+  * O(m). */
+void
+leafBoundaryWeights (const TriangleMesh& mesh, const MeshTopology& topology, const DualGraph& dual,
+                     const DualGraphDistance& distance, std::vector<double>& strength,
+                     std::vector<double>& length);
+
+/** \brief Rebuild a hierarchy after merging some of its leaves.
+  *
+  * leaf_group gives a group per leaf, in the order of hierarchy.leaves (); leaves of one group
+  * become one leaf, attached under the lowest common ancestor of its members. Inner nodes
+  * lose the faces that moved out, nodes left without faces disappear and a node left with a
+  * single child takes that child's place. Depths are recomputed; each node's representatives
+  * are those of its children. O(nodes x depth + faces).
+  */
+DecompositionHierarchy
+mergeHierarchyLeaves (const DecompositionHierarchy& hierarchy, const std::vector<int>& leaf_group);
+
+} // namespace mesh_decomp
+} // namespace pcl

@@ -1,0 +1,288 @@
+/*
+ * SPDX-License-Identifier: BSD-3-Clause
+ */
+#include <pcl/mesh_decomp/leaf_merging.h>
+
+#include <pcl/decomp/union_find.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+namespace pcl
+{
+namespace mesh_decomp
+{
+
+namespace
+{
+struct Boundary
+{
+  double length = 0.0;
+  double strength_length = 0.0;
+};
+} // namespace
+
+int
+mergeWeakLeafBoundaries (const pcl::decomp::CsrGraph& graph, const std::vector<double>& strength,
+                         const std::vector<double>& length, const std::vector<double>& area,
+                         double min_strength, double min_protrusion, int min_patches,
+                         std::vector<int>& labels)
+{
+  const std::size_t n = graph.numNodes ();
+  if (labels.size () != n || n == 0)
+    return 0;
+  std::map<int, int> index;
+  for (const auto l : labels)
+    index.emplace (l, static_cast<int> (index.size ()));
+  const std::size_t p = index.size ();
+  std::vector<int> patch (n);
+  std::vector<double> patch_area (p, 0.0);
+  for (std::size_t u = 0; u < n; ++u)
+  {
+    patch[u] = index[labels[u]];
+    patch_area[patch[u]] += area[u];
+  }
+  std::map<std::pair<int, int>, Boundary> pairs;
+  for (std::size_t u = 0; u < n; ++u)
+    for (auto a = graph.begin (u); a < graph.end (u); ++a)
+    {
+      const int pu = patch[u], pv = patch[graph.target (a)];
+      if (pu < pv)
+      {
+        auto& b = pairs[{pu, pv}];
+        b.length += length[a];
+        b.strength_length += length[a] * strength[a];
+      }
+    }
+
+  // Patches per connected component (patches joined through boundaries).
+  pcl::decomp::UnionFind component (p);
+  for (const auto& entry : pairs)
+    component.unite (entry.first.first, entry.first.second);
+  std::vector<int> component_patches (p, 0);
+  for (std::size_t i = 0; i < p; ++i)
+    ++component_patches[component.find (i)];
+  pcl::decomp::UnionFind uf (p);
+  int merges = 0;
+  while (true)
+  {
+    std::pair<int, int> weakest{-1, -1};
+    double weakest_strength = min_strength;
+    for (const auto& [key, b] : pairs)
+    {
+      if (!(b.length > 0.0))
+        continue;
+      const double s = b.strength_length / b.length;
+      if (s >= weakest_strength)
+        continue;
+      if (component_patches[component.find (key.first)] <= min_patches)
+        continue;
+      const double smaller = std::min (patch_area[key.first], patch_area[key.second]);
+      if (min_protrusion > 0.0 && smaller > 0.0 && b.length / std::sqrt (smaller) < min_protrusion)
+        continue;
+      weakest_strength = s;
+      weakest = key;
+    }
+    if (weakest.first < 0)
+      break;
+    uf.unite (weakest.first, weakest.second);
+    const int root = uf.find (weakest.first);
+    const int other = root == weakest.first ? weakest.second : weakest.first;
+    patch_area[root] += patch_area[other];
+    --component_patches[component.find (root)];
+    ++merges;
+    // Boundaries of the merged patch are the sums of its members' boundaries.
+    std::map<std::pair<int, int>, Boundary> merged;
+    for (const auto& [key, b] : pairs)
+    {
+      int a = uf.find (key.first), c = uf.find (key.second);
+      if (a == c)
+        continue;
+      if (a > c)
+        std::swap (a, c);
+      auto& m = merged[{a, c}];
+      m.length += b.length;
+      m.strength_length += b.strength_length;
+    }
+    pairs.swap (merged);
+  }
+  if (merges == 0)
+    return 0;
+  // Each merged patch takes the label of its union-find root's first member.
+  std::vector<int> root_label (p, -1);
+  for (const auto& [label, i] : index)
+    if (root_label[uf.find (i)] < 0)
+      root_label[uf.find (i)] = label;
+  for (std::size_t u = 0; u < n; ++u)
+    labels[u] = root_label[uf.find (patch[u])];
+  return merges;
+}
+
+void
+leafBoundaryWeights (const TriangleMesh& mesh, const MeshTopology& topology, const DualGraph& dual,
+                     const DualGraphDistance& distance, std::vector<double>& strength,
+                     std::vector<double>& length)
+{
+  const std::size_t num_arcs = distance.angularDistances ().size ();
+  strength.assign (num_arcs, 0.0);
+  length.assign (num_arcs, 0.0);
+  const double avg_ang = distance.averageAngularDistance ();
+  const double inv_avg_ang = avg_ang > 0.0 ? 1.0 / avg_ang : 0.0;
+  for (std::size_t a = 0; a < num_arcs; ++a)
+  {
+    const auto arc = static_cast<pcl::index_t> (a);
+    if (dual.concave (arc))
+      strength[a] = distance.angularDistances ()[a] * inv_avg_ang;
+    const auto& e = topology.edgeVertices (dual.edge (arc));
+    length[a] = (mesh.vertices[e[0]] - mesh.vertices[e[1]]).norm ();
+  }
+}
+
+namespace
+{
+struct Subtree
+{
+  pcl::Indices faces;
+  std::vector<Subtree> children;
+  pcl::index_t representative = -1;
+};
+
+bool
+contains (const pcl::Indices& sorted, pcl::index_t f)
+{
+  return std::binary_search (sorted.begin (), sorted.end (), f);
+}
+
+} // namespace
+
+DecompositionHierarchy
+mergeHierarchyLeaves (const DecompositionHierarchy& h, const std::vector<int>& leaf_group)
+{
+  const std::vector<pcl::index_t> leaves = h.leaves ();
+  DecompositionHierarchy out;
+  out.reset (h.numFaces ());
+  if (leaf_group.size () != leaves.size ())
+    return h;
+  int num_groups = 0;
+  for (const auto g : leaf_group)
+    num_groups = std::max (num_groups, g + 1);
+  std::vector<std::vector<pcl::index_t>> members (num_groups);
+  for (std::size_t i = 0; i < leaves.size (); ++i)
+    members[leaf_group[i]].push_back (leaves[i]);
+
+  // Lowest common ancestor of each merged group, by climbing on depths.
+  const auto lca = [&h] (pcl::index_t a, pcl::index_t b) {
+    while (a != b)
+    {
+      if (h.node (a).depth >= h.node (b).depth)
+        a = h.node (a).parent;
+      else
+        b = h.node (b).parent;
+      if (a < 0 || b < 0)
+        return pcl::index_t (-1);
+    }
+    return a;
+  };
+  std::vector<std::vector<int>> groups_at (h.size ());
+  std::vector<char> merged_leaf (h.size (), 0);
+  for (int g = 0; g < num_groups; ++g)
+  {
+    if (members[g].size () < 2)
+      continue;
+    pcl::index_t top = members[g].front ();
+    for (const auto v : members[g])
+    {
+      top = lca (top, v);
+      merged_leaf[v] = 1;
+    }
+    if (top < 0)
+      return h; // a group across components: not a valid merge
+    groups_at[top].push_back (g);
+  }
+
+  // Bottom-up: every node becomes the subtree of what is left under it.
+  std::vector<Subtree> built (h.size ());
+  std::vector<pcl::index_t> order;
+  std::vector<pcl::index_t> stack (h.roots ().begin (), h.roots ().end ());
+  while (!stack.empty ())
+  {
+    const pcl::index_t v = stack.back ();
+    stack.pop_back ();
+    order.push_back (v);
+    for (const auto c : h.node (v).children)
+      stack.push_back (c);
+  }
+  for (auto it = order.rbegin (); it != order.rend (); ++it)
+  {
+    const pcl::index_t v = *it;
+    const auto& node = h.node (v);
+    Subtree& s = built[v];
+    if (node.children.empty ())
+    {
+      if (!merged_leaf[v])
+      {
+        s.faces = node.faces;
+        s.representative = node.representative;
+      }
+      continue;
+    }
+    std::vector<Subtree> kids;
+    for (const auto c : node.children)
+      if (!built[c].faces.empty ())
+        kids.push_back (std::move (built[c]));
+    for (const auto g : groups_at[v])
+    {
+      Subtree leaf;
+      for (const auto m : members[g])
+        leaf.faces.insert (leaf.faces.end (), h.node (m).faces.begin (), h.node (m).faces.end ());
+      std::sort (leaf.faces.begin (), leaf.faces.end ());
+      leaf.representative = h.node (members[g].front ()).representative;
+      kids.push_back (std::move (leaf));
+    }
+    if (kids.empty ())
+      continue;
+    if (kids.size () == 1)
+      s = std::move (kids.front ());
+    else
+    {
+      for (const auto& k : kids)
+        s.faces.insert (s.faces.end (), k.faces.begin (), k.faces.end ());
+      std::sort (s.faces.begin (), s.faces.end ());
+      s.children = std::move (kids);
+    }
+    s.representative = contains (s.faces, node.representative) ? node.representative
+                                                                : s.representative >= 0 ? s.representative
+                                                                : s.children.empty () ? s.faces.front ()
+                                                                : s.children.front ().representative;
+  }
+
+  // Top-down: emit the subtrees, children in order.
+  struct Emit
+  {
+    const Subtree* tree;
+    pcl::index_t parent;
+  };
+  for (const auto r : h.roots ())
+  {
+    std::vector<Emit> todo{{&built[r], -1}};
+    while (!todo.empty ())
+    {
+      const Emit e = todo.back ();
+      todo.pop_back ();
+      DecompositionNode node;
+      node.parent = e.parent;
+      node.faces = e.tree->faces;
+      node.representative = e.tree->representative;
+      for (const auto& c : e.tree->children)
+        node.representatives.push_back (c.representative);
+      const pcl::index_t id = out.addNode (std::move (node));
+      for (auto c = e.tree->children.rbegin (); c != e.tree->children.rend (); ++c)
+        todo.push_back ({&*c, id});
+    }
+  }
+  return out;
+}
+
+} // namespace mesh_decomp
+} // namespace pcl

@@ -1,0 +1,292 @@
+/*
+ * SPDX-License-Identifier: BSD-3-Clause
+ */
+#include <pcl/decomp/label_io.h>
+#include <pcl/mesh_decomp/dual_graph.h>
+#include <pcl/mesh_decomp/dual_graph_distance.h>
+#include <pcl/mesh_decomp/hierarchy.h>
+#include <pcl/mesh_decomp/leaf_merging.h>
+#include <pcl/mesh_decomp/mesh_io.h>
+#include <pcl/mesh_decomp/mesh_topology.h>
+#include <pcl/segmentation/fuzzy_cut_decomposition.h>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <map>
+#include <set>
+
+using pcl::mesh_decomp::TriangleMesh;
+
+namespace
+{
+// A closed cylinder of radius 1 along z from 0 to height, with fan caps; waist > 0 narrows
+// it smoothly in the middle (radius 1 - waist sin (pi z / height)).
+TriangleMesh
+cylinder (int around, int along, double height, double waist = 0.0)
+{
+  TriangleMesh m;
+  for (int j = 0; j <= along; ++j)
+    for (int i = 0; i < around; ++i)
+    {
+      const double t = 2.0 * M_PI * i / around;
+      const double r = 1.0 - waist * std::sin (M_PI * j / along);
+      m.vertices.emplace_back (r * std::cos (t), r * std::sin (t), height * j / along);
+    }
+  auto id = [around] (int i, int j) { return static_cast<pcl::index_t> (j * around + (i % around)); };
+  for (int j = 0; j < along; ++j)
+    for (int i = 0; i < around; ++i)
+    {
+      m.faces.push_back ({id (i, j), id (i + 1, j), id (i + 1, j + 1)});
+      m.faces.push_back ({id (i, j), id (i + 1, j + 1), id (i, j + 1)});
+    }
+  const auto bottom = static_cast<pcl::index_t> (m.vertices.size ());
+  m.vertices.emplace_back (0.0, 0.0, 0.0);
+  const auto top = static_cast<pcl::index_t> (m.vertices.size ());
+  m.vertices.emplace_back (0.0, 0.0, height);
+  for (int i = 0; i < around; ++i)
+  {
+    m.faces.push_back ({bottom, id (i + 1, 0), id (i, 0)});
+    m.faces.push_back ({top, id (i, along), id (i + 1, along)});
+  }
+  return m;
+}
+
+struct Weights
+{
+  std::vector<double> strength, length, area;
+  pcl::decomp::CsrGraph graph;
+};
+
+Weights
+weights (const TriangleMesh& mesh)
+{
+  const pcl::mesh_decomp::MeshTopology topology (mesh);
+  const auto geometry = pcl::mesh_decomp::computeFaceGeometry (mesh);
+  const pcl::mesh_decomp::DualGraph dual (mesh, topology, geometry);
+  const pcl::mesh_decomp::DualGraphDistance distance (dual, 0.5, 0.1);
+  Weights w;
+  pcl::mesh_decomp::leafBoundaryWeights (mesh, topology, dual, distance, w.strength, w.length);
+  w.area = geometry.areas;
+  w.graph = dual.graph ();
+  return w;
+}
+
+std::size_t
+distinct (const std::vector<int>& labels)
+{
+  return std::set<int> (labels.begin (), labels.end ()).size ();
+}
+
+bool
+loadSample (const std::string& name, TriangleMesh& mesh, std::vector<int>& truth)
+{
+  const std::string dir = SHAPE_DECOMP_SAMPLES_DIR;
+  std::string error;
+  return pcl::mesh_decomp::loadMesh (dir + "/" + name + ".off", mesh, error) &&
+         pcl::decomp::readLabels (dir + "/" + name + ".seg", truth, error) && truth.size () == mesh.numFaces ();
+}
+} // namespace
+
+TEST (LeafMerging, CylinderHalvesWithoutACreaseAreJoined)
+{
+  const TriangleMesh mesh = cylinder (32, 32, 4.0);
+  const auto w = weights (mesh);
+  // Two half-tubes (x > 0, x < 0), each with half of both caps: the cuts run along smooth
+  // side walls and across the flat caps (no concave arc), long against the halves.
+  std::vector<int> labels (mesh.numFaces ());
+  for (std::size_t f = 0; f < mesh.numFaces (); ++f)
+  {
+    const auto& t = mesh.faces[f];
+    const double x = mesh.vertices[t[0]].x () + mesh.vertices[t[1]].x () + mesh.vertices[t[2]].x ();
+    labels[f] = x > 0.0 ? 0 : 1;
+  }
+  ASSERT_EQ (distinct (labels), 2u);
+  std::vector<int> out = labels;
+  EXPECT_EQ (pcl::mesh_decomp::mergeWeakLeafBoundaries (w.graph, w.strength, w.length, w.area, 2.0, 2.0, 1, out), 1);
+  EXPECT_EQ (distinct (out), 1u);
+  // Keeping two patches per component forbids that merge.
+  out = labels;
+  EXPECT_EQ (pcl::mesh_decomp::mergeWeakLeafBoundaries (w.graph, w.strength, w.length, w.area, 2.0, 2.0, 2, out), 0);
+  EXPECT_EQ (out, labels);
+}
+
+TEST (LeafMerging, ShortCutAroundAProtrusionIsKept)
+{
+  const TriangleMesh mesh = cylinder (32, 32, 4.0);
+  const auto w = weights (mesh);
+  // A cut across the tube at z = 3: the boundary (2 pi) is short against the end piece's
+  // area (2 pi + pi): 6.28 / sqrt (9.42) = 2.05; a protrusion rule of 2.5 keeps it, 0 not.
+  std::vector<int> labels (mesh.numFaces ());
+  for (std::size_t f = 0; f < mesh.numFaces (); ++f)
+  {
+    const auto& t = mesh.faces[f];
+    const double z = mesh.vertices[t[0]].z () + mesh.vertices[t[1]].z () + mesh.vertices[t[2]].z ();
+    labels[f] = z > 9.0 ? 1 : 0;
+  }
+  std::vector<int> out = labels;
+  EXPECT_EQ (pcl::mesh_decomp::mergeWeakLeafBoundaries (w.graph, w.strength, w.length, w.area, 2.0, 2.5, 1, out), 0);
+  EXPECT_EQ (pcl::mesh_decomp::mergeWeakLeafBoundaries (w.graph, w.strength, w.length, w.area, 2.0, 0.0, 1, out), 1);
+  EXPECT_EQ (distinct (out), 1u);
+}
+
+TEST (LeafMerging, DumbbellKeepsItsThreePartsAndLosesAnExtraCut)
+{
+  TriangleMesh mesh;
+  std::vector<int> truth;
+  if (!loadSample ("dumbbell", mesh, truth))
+    GTEST_SKIP () << "samples/dumbbell.off not available";
+  const auto w = weights (mesh);
+  // The true parts meet at concave creases: nothing is merged, even with no protection.
+  std::vector<int> out = truth;
+  EXPECT_EQ (pcl::mesh_decomp::mergeWeakLeafBoundaries (w.graph, w.strength, w.length, w.area, 2.0, 0.0, 1, out), 0);
+  EXPECT_EQ (distinct (out), 3u);
+  // Split one ball in two through its middle: that cut is undone, the creases stay.
+  int ball = -1;
+  for (const auto l : truth)
+    if (l != truth[0])
+    {
+      ball = l;
+      break;
+    }
+  std::size_t count = 0;
+  // Cut the ball by the plane through its centre across the longest axis of the mesh.
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero ();
+  for (std::size_t f = 0; f < mesh.numFaces (); ++f)
+    if (truth[f] == ball)
+    {
+      centre += mesh.vertices[mesh.faces[f][0]];
+      ++count;
+    }
+  centre /= static_cast<double> (count);
+  Eigen::Vector3d lo = mesh.vertices[0], hi = mesh.vertices[0];
+  for (const auto& v : mesh.vertices)
+  {
+    lo = lo.cwiseMin (v);
+    hi = hi.cwiseMax (v);
+  }
+  int axis = 0;
+  (hi - lo).maxCoeff (&axis);
+  const int other = (axis + 1) % 3;
+  std::vector<int> cut = truth;
+  const int extra = 100;
+  for (std::size_t f = 0; f < mesh.numFaces (); ++f)
+    if (truth[f] == ball && mesh.vertices[mesh.faces[f][0]][other] > centre[other])
+      cut[f] = extra;
+  ASSERT_EQ (distinct (cut), 4u);
+  out = cut;
+  EXPECT_EQ (pcl::mesh_decomp::mergeWeakLeafBoundaries (w.graph, w.strength, w.length, w.area, 2.0, 2.0, 1, out), 1);
+  EXPECT_EQ (distinct (out), 3u);
+  // The result is the true labelling again (up to label names).
+  std::map<int, int> to_out, to_truth;
+  std::size_t wrong = 0;
+  for (std::size_t f = 0; f < mesh.numFaces (); ++f)
+    wrong += to_out.emplace (truth[f], out[f]).first->second != out[f] ||
+             to_truth.emplace (out[f], truth[f]).first->second != truth[f];
+  EXPECT_EQ (wrong, 0u);
+}
+
+TEST (LeafMerging, HierarchyLeavesMergeUnderTheirCommonAncestor)
+{
+  // root {0..5} -> A {0,1,2} -> A1 {0}, A2 {1,2}; B {3,4,5} -> B1 {3,4}, B2 {5}.
+  pcl::mesh_decomp::DecompositionHierarchy h;
+  h.reset (6);
+  auto add = [&h] (pcl::index_t parent, pcl::Indices faces) {
+    pcl::mesh_decomp::DecompositionNode n;
+    n.parent = parent;
+    n.representative = faces.front ();
+    n.faces = std::move (faces);
+    return h.addNode (std::move (n));
+  };
+  const auto root = add (-1, {0, 1, 2, 3, 4, 5});
+  const auto a = add (root, {0, 1, 2});
+  add (a, {0});
+  add (a, {1, 2});
+  const auto b = add (root, {3, 4, 5});
+  add (b, {3, 4});
+  add (b, {5});
+  ASSERT_EQ (h.leaves ().size (), 4u);
+  // Leaves in order A1, A2, B1, B2; join A2 and B1.
+  const auto out = pcl::mesh_decomp::mergeHierarchyLeaves (h, {0, 1, 1, 2});
+  ASSERT_EQ (out.roots ().size (), 1u);
+  const auto& r = out.node (out.roots ()[0]);
+  EXPECT_EQ (r.faces, (pcl::Indices{0, 1, 2, 3, 4, 5}));
+  ASSERT_EQ (r.children.size (), 3u);
+  EXPECT_EQ (r.representatives.size (), 3u);
+  EXPECT_EQ (out.maxDepth (), 1);
+  std::set<pcl::Indices> leaves;
+  for (const auto leaf : out.leaves ())
+    leaves.insert (out.node (leaf).faces);
+  EXPECT_EQ (leaves, (std::set<pcl::Indices>{{0}, {1, 2, 3, 4}, {5}}));
+  // Merging nothing gives the same tree back.
+  const auto same = pcl::mesh_decomp::mergeHierarchyLeaves (h, {0, 1, 2, 3});
+  EXPECT_EQ (same.size (), h.size ());
+  EXPECT_EQ (same.labels (-1), h.labels (-1));
+  EXPECT_EQ (same.labels (1), h.labels (1));
+}
+
+TEST (FuzzyCutDecomposition, LeafMergeKeepsTheTablePartsApartAndCanBeSwitchedOff)
+{
+  TriangleMesh mesh;
+  std::vector<int> truth;
+  if (!loadSample ("table", mesh, truth))
+    GTEST_SKIP () << "samples/table.off not available";
+  pcl::FuzzyCutDecomposition d;
+  d.setInputMesh (std::make_shared<const TriangleMesh> (mesh));
+  std::vector<pcl::PointIndices> parts;
+  ASSERT_TRUE (d.segment (parts));
+  const auto merged = d.getFaceLabels ();
+  // The leaves still partition the faces and the tree is consistent at every level.
+  std::size_t total = 0;
+  for (const auto& p : parts)
+    total += p.indices.size ();
+  EXPECT_EQ (total, mesh.numFaces ());
+  for (int level = 0; level <= d.getHierarchy ().maxDepth (); ++level)
+    EXPECT_EQ (d.getFaceLabels (level).size (), mesh.numFaces ());
+  // No merge joins two true parts: the top and the four legs keep distinct majority leaves
+  // (the sample's noisy legs and top may still be in several leaves each).
+  std::map<int, std::map<int, int>> votes;
+  for (std::size_t f = 0; f < truth.size (); ++f)
+    ++votes[truth[f]][merged[f]];
+  std::set<int> owners;
+  for (const auto& [t, v] : votes)
+  {
+    int best = -1, count = 0, all = 0;
+    for (const auto& [label, c] : v)
+    {
+      all += c;
+      if (c > count)
+      {
+        best = label;
+        count = c;
+      }
+    }
+    EXPECT_GT (double (count) / all, 0.3) << "true part " << t;
+    owners.insert (best);
+  }
+  EXPECT_EQ (owners.size (), votes.size ());
+  const std::size_t with_merge = parts.size ();
+  d.setLeafMergeConcavity (0.0);
+  ASSERT_TRUE (d.segment (parts));
+  EXPECT_GE (parts.size (), with_merge);
+}
+
+TEST (FuzzyCutDecomposition, SmoothComponentIsSplitUnlessThePaperIsAskedFor)
+{
+  // A long cylinder with a smooth waist has only slight concave dihedral angles (about 1
+  // degree): the paper's dihedral-spread test stops at the root; the component split gives
+  // it two parts (kept by the merge's two-part floor). A plain cylinder, convex, stays whole.
+  const TriangleMesh mesh = cylinder (24, 48, 8.0, 0.2);
+  pcl::FuzzyCutDecomposition d;
+  d.setInputMesh (std::make_shared<const TriangleMesh> (mesh));
+  std::vector<pcl::PointIndices> parts;
+  ASSERT_TRUE (d.segment (parts));
+  EXPECT_GE (parts.size (), 2u);
+  d.setSplitComponents (false);
+  ASSERT_TRUE (d.segment (parts));
+  EXPECT_EQ (parts.size (), 1u);
+  d.setSplitComponents (true);
+  d.setInputMesh (std::make_shared<const TriangleMesh> (cylinder (24, 48, 8.0)));
+  ASSERT_TRUE (d.segment (parts));
+  EXPECT_EQ (parts.size (), 1u);
+}
