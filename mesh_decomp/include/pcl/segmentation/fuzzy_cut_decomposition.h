@@ -209,7 +209,7 @@ public:
     * representatives, fuzzy regions) is then on the input mesh; the face-count parameters
     * (setMinPatchFaces) still count input faces. 0 disables; >= 100 otherwise. Default 0
     * (off), by measurement: on the PSB dev split a target of 20000 (31 of 76 meshes above it)
-    * gives the same 1-RI (0.224 against 0.225) for 27 % more CPU, since decimation and
+    * gives the same 1-RI (0.224 against 0.225) for 11-27 % more CPU, since decimation and
     * projection cost as much as they save below about 100k faces; at 500k faces it takes a
     * third of the direct CPU time and 60 % of its memory (bench_fuzzy_large). Set 20000 for
     * meshes of 100k faces and more. */
