@@ -19,9 +19,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <limits>
 #include <sstream>
 #include <string>
 
@@ -507,6 +509,81 @@ TEST (SDAUSkeleton, GivenMarkersGraphAndNormalsAreUsed)
   // The two arms the skeleton misses are attached by their contact with the body.
   EXPECT_EQ (x.getSemanticGraph ().edges.size (), 4u);
   EXPECT_EQ (edgeKindCount (x.getSemanticGraph (), SemanticEdge::ADJACENCY), 2);
+}
+
+TEST (SDAUSkeleton, IndicesAndNaNPointsMapToTheInputCloud)
+{
+  // The cup (two parts and a loop) with a NaN point before every 50th point, processed
+  // through setIndices as pcl_sdau_segment does: every index the results report must be
+  // the compact run's index moved to the larger cloud, loops included.
+  auto c = loadSample ("cup");
+  if (c.cloud->empty ())
+    GTEST_SKIP () << "samples/cup_cloud.pcd not present";
+  sdau_test::LabelledCloud holes;
+  pcl::IndicesPtr finite (new pcl::Indices);
+  std::vector<pcl::index_t> moved (c.cloud->size ());
+  const float nan = std::numeric_limits<float>::quiet_NaN ();
+  for (std::size_t i = 0; i < c.cloud->size (); ++i)
+  {
+    if (i % 50 == 0)
+    {
+      holes.cloud->push_back (pcl::PointXYZ (nan, nan, nan));
+      holes.labels.push_back (-1);
+    }
+    moved[i] = static_cast<pcl::index_t> (holes.cloud->size ());
+    finite->push_back (moved[i]);
+    holes.cloud->push_back ((*c.cloud)[i]);
+    holes.labels.push_back (c.labels[i]);
+  }
+  Extraction compact, x;
+  ASSERT_TRUE (run (c, compact));
+  x.setIndices (finite);
+  ASSERT_TRUE (run (holes, x));
+  auto move = [&] (pcl::Indices v) {
+    for (auto& i : v)
+      i = i >= 0 ? moved[i] : i;
+    return v;
+  };
+  EXPECT_EQ (x.getProcessedIndices (), *finite);
+  EXPECT_EQ (x.getCorePoint (), moved[compact.getCorePoint ()]);
+  EXPECT_EQ (x.getMarkers (), move (compact.getMarkers ()));
+  EXPECT_EQ (x.getCentralitySourcePoints (), move (compact.getCentralitySourcePoints ()));
+  EXPECT_EQ (x.getInitialSkeleton ().source, move (compact.getInitialSkeleton ().source));
+  EXPECT_EQ (x.getSimplifiedSkeleton ().source, move (compact.getSimplifiedSkeleton ().source));
+  const SemanticGraph &g = x.getSemanticGraph (), &h = compact.getSemanticGraph ();
+  EXPECT_EQ (g.core_point, moved[h.core_point]);
+  ASSERT_EQ (g.nodes.size (), h.nodes.size ());
+  for (std::size_t i = 0; i < g.nodes.size (); ++i)
+    EXPECT_EQ (g.nodes[i].markers, move (h.nodes[i].markers));
+  ASSERT_EQ (x.getLoops ().size (), 1u);
+  ASSERT_EQ (compact.getLoops ().size (), 1u);
+  EXPECT_EQ (x.getLoops ()[0].points, move (compact.getLoops ()[0].points));
+  EXPECT_EQ (x.getLoops ()[0].closing_point, moved[compact.getLoops ()[0].closing_point]);
+
+  // The same points listed backwards: another order, so other ties, but every reported
+  // index must still be a processed point with the label the result claims.
+  pcl::IndicesPtr backwards (new pcl::Indices (finite->rbegin (), finite->rend ()));
+  Extraction y;
+  y.setIndices (backwards);
+  ASSERT_TRUE (run (holes, y));
+  const SemanticGraph& b = y.getSemanticGraph ();
+  for (const auto& node : b.nodes)
+  {
+    EXPECT_TRUE (std::is_sorted (node.markers.begin (), node.markers.end ()));
+    for (const auto m : node.markers)
+      EXPECT_EQ (holes.labels[m], node.label) << "marker " << m;
+  }
+  EXPECT_EQ (holes.labels[b.core_point], b.nodes[b.core].label);
+  const Skeleton& s = y.getInitialSkeleton ();
+  for (std::size_t i = 0; i < s.size (); ++i)
+  {
+    ASSERT_GE (s.source[i], 0);
+    EXPECT_EQ (holes.labels[s.source[i]], s.labels[i]) << "node " << i;
+    EXPECT_EQ (s.points[i], (*holes.cloud)[s.source[i]].getVector3fMap ()) << "node " << i;
+  }
+  for (const auto& loop : y.getLoops ())
+    for (const auto v : loop.points)
+      EXPECT_GE (holes.labels[v], 0) << "loop point " << v << " is a NaN point";
 }
 
 TEST (SDAUSkeleton, BadInput)

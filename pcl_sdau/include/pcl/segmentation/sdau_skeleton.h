@@ -38,8 +38,8 @@ namespace pcl
   * (e.g. SDAUSegmentation::getKnnGraph () with getSpacing (), to skip the search).
   * Lengths are multiples of the mean point spacing s, so the defaults do not depend on unit
   * or density. Per-point results are indexed like SDAUSegmentation's (entry i belongs to
-  * input point getProcessedIndices ()[i]); skeleton sources, markers, O and the graph's
-  * markers refer to the input cloud.
+  * input point getProcessedIndices ()[i]); skeleton sources, markers, O, the loops' points
+  * and the graph's markers and core point refer to the input cloud.
   *
   * \code
   * pcl::SDAUSkeletonExtraction<pcl::PointXYZ> skeleton;
@@ -265,7 +265,8 @@ public:
   const Skeleton&
   getSimplifiedSkeleton () const { return res_.simplified; }
 
-  /** \brief Loops found on the level sets (points are processed indices). */
+  /** \brief Loops found on the level sets (points and closing points are input indices,
+    * points increasing). */
   const std::vector<pcl::sdau::ReebLoop>&
   getLoops () const { return res_.loops; }
 

@@ -10,6 +10,7 @@
 #include <pcl/console/print.h>
 #include <pcl/search/kdtree.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <ctime>
@@ -97,6 +98,12 @@ pcl::SDAUSkeletonExtraction<PointT>::compute ()
   std::vector<int> work_labels (n);
   for (std::size_t i = 0; i < n; ++i)
   {
+    if (processed_[i] < 0 || static_cast<std::size_t> (processed_[i]) >= input_->size ())
+    {
+      PCL_ERROR ("%s index %d is outside the cloud of %zu points\n", where,
+                 static_cast<int> (processed_[i]), input_->size ());
+      return fail ();
+    }
     const PointT& p = (*input_)[processed_[i]];
     if (!pcl::isXYZFinite (p))
     {
@@ -193,9 +200,20 @@ pcl::SDAUSkeletonExtraction<PointT>::compute ()
   for (Skeleton* s : {&res_.initial, &res_.contracted, &res_.smoothed, &res_.simplified})
     for (auto& v : s->source)
       v = toInput (v);
+  // Sorted again: setIndices need not be increasing.
   for (auto& node : res_.graph.nodes)
+  {
     for (auto& m : node.markers)
       m = toInput (m);
+    std::sort (node.markers.begin (), node.markers.end ());
+  }
+  for (auto& loop : res_.loops)
+  {
+    for (auto& v : loop.points)
+      v = toInput (v);
+    std::sort (loop.points.begin (), loop.points.end ());
+    loop.closing_point = toInput (loop.closing_point);
+  }
   res_.graph.core_point = toInput (res_.graph.core_point);
   core_point_ = toInput (res_.core_point);
   for (const auto m : res_.markers)
