@@ -488,6 +488,30 @@ TEST (SDAUSkeleton, Deterministic)
     EXPECT_EQ (a.getSmoothedSkeleton ().points[i], b.getSmoothedSkeleton ().points[i]);
   EXPECT_EQ (a.getSimplifiedSkeleton ().parent, b.getSimplifiedSkeleton ().parent);
   EXPECT_EQ (a.getSemanticGraph ().edges.size (), b.getSemanticGraph ().edges.size ());
+  EXPECT_EQ (a.getCentrality (), b.getCentrality ());
+  EXPECT_EQ (a.getCentralitySourcePoints (), b.getCentralitySourcePoints ());
+  const auto& ea = a.getSemanticGraph ().edges;
+  const auto& eb = b.getSemanticGraph ().edges;
+  for (std::size_t i = 0; i < std::min (ea.size (), eb.size ()); ++i)
+  {
+    EXPECT_EQ (ea[i].source, eb[i].source);
+    EXPECT_EQ (ea[i].target, eb[i].target);
+    EXPECT_EQ (ea[i].kind, eb[i].kind);
+  }
+  // A second compute () on the same object starts from a clean state.
+  ASSERT_TRUE (run (c, a));
+  EXPECT_EQ (a.getCorePoint (), b.getCorePoint ());
+  ASSERT_EQ (a.getContractedSkeleton ().size (), b.getContractedSkeleton ().size ());
+  for (std::size_t i = 0; i < a.getContractedSkeleton ().size (); ++i)
+    EXPECT_EQ (a.getContractedSkeleton ().points[i], b.getContractedSkeleton ().points[i]);
+  // And so does the coarse centrality of large clouds.
+  Extraction p, q;
+  p.setCentralityMaxNodes (1000);
+  q.setCentralityMaxNodes (1000);
+  ASSERT_TRUE (run (c, p));
+  ASSERT_TRUE (run (c, q));
+  EXPECT_EQ (p.getCentrality (), q.getCentrality ());
+  EXPECT_EQ (p.getCorePoint (), q.getCorePoint ());
 }
 
 TEST (SDAUSkeleton, GivenMarkersGraphAndNormalsAreUsed)
