@@ -47,11 +47,13 @@ printOptions ()
       "  --contour-extension E  run past the saddle by E x largest distance before the cut\n"
       "                       (default %g)\n"
       "  --contour-window W   search contours from (1-W) x stopping radius on (default %g)\n"
+      "  --smooth-cut-ratio S drop a flood with no concave contour whose front^2/area\n"
+      "                       exceeds S (default %g)\n"
       "  -k N                 the N-1 most persistent seeds flood instead of those above\n"
       "                       --persistence, then the smallest parts merge until N remain\n",
       d.getSubdivisionFactor (), d.getPersistenceThreshold (), d.getMinFloodArea (), d.getMinPartArea (),
       d.getMaxFloodArea (), d.getWideningRatio (), d.getMaxCutRatio (), d.getMinContourConcavity (),
-      d.getContourBand (), d.getContourExtension (), d.getContourWindow ());
+      d.getContourBand (), d.getContourExtension (), d.getContourWindow (), d.getMaxSmoothCutRatio ());
 }
 
 bool
@@ -79,6 +81,8 @@ run (int argc, char** argv, const std::shared_ptr<const pcl::mesh_decomp::Triang
   pcl::console::parse_argument (argc, argv, "--contour-band", band);
   pcl::console::parse_argument (argc, argv, "--contour-extension", extension);
   pcl::console::parse_argument (argc, argv, "--contour-window", window);
+  double smooth_cut = d.getMaxSmoothCutRatio ();
+  pcl::console::parse_argument (argc, argv, "--smooth-cut-ratio", smooth_cut);
   if (!(sigma_factor > 0.0) || sigma < 0.0)
   {
     error = "--sigma-factor must be > 0 and --sigma >= 0";
@@ -101,6 +105,7 @@ run (int argc, char** argv, const std::shared_ptr<const pcl::mesh_decomp::Triang
   d.setContourBand (band);
   d.setContourExtension (extension);
   d.setContourWindow (window);
+  d.setMaxSmoothCutRatio (smooth_cut);
   d.setNumberOfParts (k);
   d.setInputMesh (mesh);
 

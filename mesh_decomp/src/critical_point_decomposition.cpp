@@ -159,6 +159,13 @@ CriticalPointDecomposition::prepareInput ()
       PCL_ERROR ("[pcl::CriticalPointDecomposition::segment] vertex %zu has a non-finite coordinate\n", v);
       return false;
     }
+  // Checked here, before the fields: a factor of 0 or NaN would silently turn subdivision off.
+  if (!(subdivision_factor_ > 0.0) || !(subdivision_length_ >= 0.0))
+  {
+    PCL_ERROR ("[pcl::CriticalPointDecomposition::segment] subdivision factor %g must be > 0 and "
+               "length %g >= 0\n", subdivision_factor_, subdivision_length_);
+    return false;
+  }
   return true;
 }
 
@@ -298,11 +305,11 @@ CriticalPointDecomposition::segment (std::vector<pcl::PointIndices>& parts)
   }
 
   if (!(min_contour_concavity_ >= 0.0) || !(contour_band_ > 0.0) || !(contour_extension_ >= 0.0) ||
-      !(contour_window_ >= 0.0 && contour_window_ <= 1.0))
+      !(contour_window_ >= 0.0 && contour_window_ <= 1.0) || !(max_smooth_cut_ratio_ > 0.0))
   {
     PCL_ERROR ("[pcl::CriticalPointDecomposition::segment] contour cut parameters out of range (concavity %g "
-               ">= 0, band %g > 0, extension %g >= 0, window %g in [0, 1])\n", min_contour_concavity_,
-               contour_band_, contour_extension_, contour_window_);
+               ">= 0, band %g > 0, extension %g >= 0, window %g in [0, 1], smooth cut ratio %g > 0)\n",
+               min_contour_concavity_, contour_band_, contour_extension_, contour_window_, max_smooth_cut_ratio_);
     return false;
   }
 
@@ -432,7 +439,8 @@ CriticalPointDecomposition::segment (std::vector<pcl::PointIndices>& parts)
       const mesh_decomp::ContourCut cut = mesh_decomp::mostConcaveContour (
           flooded, radius, bending_, vertex_areas_, contour_band_ * height, (1.0 - contour_window_) * reach,
           radius.back ());
-      if (cut.found && cut.score < -min_contour_concavity_)
+      const bool concave = cut.found && cut.score < -min_contour_concavity_;
+      if (concave)
       {
         std::size_t keep = 0;
         while (keep < flooded.size () && radius[keep] < cut.radius)
@@ -440,8 +448,28 @@ CriticalPointDecomposition::segment (std::vector<pcl::PointIndices>& parts)
         for (std::size_t i = keep; i < flooded.size (); ++i)
           labels[flooded[i]] = -1;
         flooded.resize (keep);
+        radius.resize (keep);
         if (flooded.empty ())
           return;
+      }
+      else if (radius.back () > limits.window)
+      {
+        // No crease: a flood whose front is wide against its area cuts through a body, not
+        // across a protrusion (the test of the area bound, for every flood).
+        double area = 0.0, inner = 0.0;
+        for (std::size_t i = 0; i < flooded.size (); ++i)
+        {
+          area += vertex_areas_[flooded[i]];
+          if (radius[i] < radius.back () - limits.window)
+            inner += vertex_areas_[flooded[i]];
+        }
+        const double front = (area - inner) / limits.window;
+        if (front * front > max_smooth_cut_ratio_ * area)
+        {
+          for (const pcl::index_t v : flooded)
+            labels[v] = -1;
+          return;
+        }
       }
     }
     if (simplify_)

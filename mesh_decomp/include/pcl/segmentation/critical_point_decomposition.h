@@ -55,7 +55,8 @@ namespace pcl
   *    stopped (setContourCut (), pcl::mesh_decomp::mostConcaveContour), so that it ends at
   *    the crease where its protrusion joins the body; the saddles of mu lie past that
   *    junction, on the far side, and the floods of the root and of the highest maximum meet
-  *    no saddle of theirs at all;
+  *    no saddle of theirs at all; a flood with no concave contour whose front is wide
+  *    against its area (getMaxSmoothCutRatio ()) is dropped;
   *  - clean-up: parts below getMinPartArea () of their component, and pieces of a part cut
   *    off from its main piece, merge into their neighbour (pcl::mesh_decomp::mergeSmallParts).
   * With simplification off every sign-change maximum seeds, every sign-change saddle stops
@@ -140,7 +141,8 @@ public:
   getSimplification () const { return simplify_; }
 
   /** \brief Smallest persistence of a seeding maximum, relative to the largest mu of its
-    * component (about the geodesic diameter); range [0, 1], default 0.06. */
+    * component (about the geodesic diameter); range [0, 1], default 0.04 (0.06 before the
+    * contour cut, which ends the floods of small maxima at their crease). */
   void
   setPersistenceThreshold (double fraction) { persistence_threshold_ = fraction; }
   double
@@ -223,6 +225,18 @@ public:
   setContourWindow (double fraction) { contour_window_ = fraction; }
   double
   getContourWindow () const { return contour_window_; }
+
+  /** \brief A flood for which the contour cut finds no concave contour is dropped when its
+    * front is wide against its area: front length F (dA/dr over the last 2 % of the
+    * component's largest mu) squared over flooded area A above this, the test of
+    * getMaxCutRatio () applied to every flood without a crease at its end. A saddle of a
+    * handle (the cup's) stops floods half way round a body; such cuts are wide and smooth.
+    * A looser bound than getMaxCutRatio (), since these floods did meet a saddle or another
+    * flood; range > 0, default 7; infinity disables it. Needs the contour cut. */
+  void
+  setMaxSmoothCutRatio (double ratio) { max_smooth_cut_ratio_ = ratio; }
+  double
+  getMaxSmoothCutRatio () const { return max_smooth_cut_ratio_; }
 
   /** \brief Whether the highest maximum of each component floods after the other maxima
     * (default true), so that it cannot take the body before the protrusions are claimed. */
@@ -316,7 +330,7 @@ private:
   double subdivision_factor_ = 4.0;
   double subdivision_length_ = 0.0;
   bool simplify_ = true;
-  double persistence_threshold_ = 0.06;
+  double persistence_threshold_ = 0.04;
   double min_flood_area_ = 0.01;
   double min_part_area_ = 0.01;
   double max_flood_area_ = 0.5;
@@ -327,6 +341,7 @@ private:
   double contour_band_ = 0.02;
   double contour_extension_ = 0.05;
   double contour_window_ = 0.5;
+  double max_smooth_cut_ratio_ = 7.0;
   bool immortal_last_ = true;
   int num_parts_ = -1;
 
