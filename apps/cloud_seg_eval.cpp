@@ -7,6 +7,7 @@
 #include "seg_eval_report.h"
 
 #include <pcl/decomp/label_io.h>
+#include <pcl/decomp/pcd_check.h>
 #include <pcl/decomp/segmentation_metrics.h>
 #include <pcl/mesh_decomp/mesh_io.h>
 
@@ -64,6 +65,9 @@ readPrediction (const std::string& pred_dir, const std::string& name, std::vecto
   {
     source = pcd;
     pcl::PCLPointCloud2 blob;
+    // PCL's PCD reader crashes on some broken files: check the header first.
+    if (!pcl::decomp::checkPcdFile (pcd, error))
+      return false;
     if (pcl::io::loadPCDFile (pcd, blob) != 0)
     {
       error = pcd + ": cannot read";

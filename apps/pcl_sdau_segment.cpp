@@ -7,6 +7,7 @@
 #include "sdau_segment_skeleton.h" // --skeleton (issue 8)
 
 #include <pcl/decomp/part_colors.h>
+#include <pcl/decomp/pcd_check.h>
 #include <pcl/segmentation/sdau_segmentation.h>
 
 #include <pcl/common/io.h>
@@ -185,9 +186,20 @@ main (int argc, char** argv)
   tt.tic ();
   pcl::PCLPointCloud2 blob;
   const bool is_ply = input.size () > 4 && input.substr (input.size () - 4) == ".ply";
+  std::string pcd_error; // PCL's PCD reader crashes on some broken files: check first
+  if (!is_ply && !pcl::decomp::checkPcdFile (input, pcd_error))
+  {
+    print_error ("Error: cannot read %s\n", pcd_error.c_str ());
+    return 1;
+  }
   if ((is_ply ? pcl::io::loadPLYFile (input, blob) : pcl::io::loadPCDFile (input, blob)) < 0)
   {
     print_error ("Error: cannot read %s\n", input.c_str ());
+    return 1;
+  }
+  if (!hasField (blob, "x") || !hasField (blob, "y") || !hasField (blob, "z"))
+  {
+    print_error ("Error: %s has no x, y and z fields\n", input.c_str ());
     return 1;
   }
   pcl::PointCloud<pcl::PointXYZ>::Ptr cloud (new pcl::PointCloud<pcl::PointXYZ>);

@@ -8,6 +8,7 @@
 #include "skeleton_outputs.h"
 
 #include <pcl/decomp/label_io.h>
+#include <pcl/decomp/pcd_check.h>
 #include <pcl/segmentation/sdau_skeleton.h>
 
 #include <pcl/common/point_tests.h>
@@ -111,6 +112,12 @@ main (int argc, char** argv)
   tt.tic ();
   pcl::PCLPointCloud2 blob;
   const bool is_ply = input.size () > 4 && input.substr (input.size () - 4) == ".ply";
+  std::string pcd_error; // PCL's PCD reader crashes on some broken files: check first
+  if (!is_ply && !pcl::decomp::checkPcdFile (input, pcd_error))
+  {
+    print_error ("Error: cannot read %s\n", pcd_error.c_str ());
+    return 1;
+  }
   if ((is_ply ? pcl::io::loadPLYFile (input, blob) : pcl::io::loadPCDFile (input, blob)) < 0)
   {
     print_error ("Error: cannot read %s\n", input.c_str ());

@@ -85,3 +85,6 @@ if(TARGET mesh_decomp_viewer AND TARGET sdau_viewer)
     set_tests_properties(gui_${name} PROPERTIES LABELS gui SKIP_RETURN_CODE 77 TIMEOUT 900)
   endforeach()
 endif()
+
+# Bad input through every class and app (issue 10).
+include(robustness/CMakeLists.txt)

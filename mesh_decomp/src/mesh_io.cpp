@@ -4,6 +4,7 @@
 #include <pcl/mesh_decomp/mesh_io.h>
 #include <pcl/decomp/part_colors.h>
 
+#include <pcl/io/ply_io.h>
 #include <pcl/io/vtk_lib_io.h>
 
 #include <algorithm>
@@ -55,7 +56,9 @@ loadMesh (const std::string& path, TriangleMesh& mesh, std::string& error, MeshR
   if (ext == ".obj")
     read = pcl::io::loadPolygonFileOBJ (path, polygons);
   else if (ext == ".ply")
-    read = pcl::io::loadPolygonFilePLY (path, polygons);
+    // PCL's own PLY parser: VTK's vtkPLYReader frees an invalid pointer on a file that ends
+    // after its header (tests/robustness/test_bad_files.cpp).
+    read = pcl::io::loadPLYFile (path, polygons) == 0 ? 1 : 0;
   else if (ext == ".stl")
     read = pcl::io::loadPolygonFileSTL (path, polygons);
   else

@@ -44,7 +44,7 @@ pcl::SDAUSegmentation<PointT>::validate () const
     return false;
   }
   if (!(contour_radius_factor_ > 0.0) || !(marker_distance_factor_ > 0.0) ||
-      !(hull_tolerance_factor_ >= 0.0) || max_neighbour_distance_factor_ < 0.0)
+      !(hull_tolerance_factor_ >= 0.0) || !(max_neighbour_distance_factor_ >= 0.0))
   {
     PCL_ERROR ("%s contour radius and marker distance factors must be > 0, hull tolerance and "
                "neighbour distance factors >= 0\n",
@@ -121,6 +121,13 @@ pcl::SDAUSegmentation<PointT>::segment (std::vector<pcl::PointIndices>& parts)
                input_->size ());
     return fail ();
   }
+  if (input_normals_)
+    for (const auto i : *indices_)
+      if (!pcl::isNormalFinite ((*input_normals_)[i]))
+      {
+        PCL_ERROR ("%s normal %d is not finite\n", where, static_cast<int> (i));
+        return fail ();
+      }
   const int k = k_ > 0 ? k_
                        : std::clamp (static_cast<int> (std::lround (4.0 * std::log10 (double (n)))),
                                      10, 30);

@@ -1,0 +1,90 @@
+# Robustness (issue 10, docs/ROBUSTNESS.md): bad input through every public class and app.
+shape_decomp_test(test_bad_mesh_input robustness/test_bad_mesh_input.cpp pcl_mesh_decomp)
+shape_decomp_test(test_bad_cloud_input robustness/test_bad_cloud_input.cpp pcl_sdau)
+shape_decomp_test(test_bad_files robustness/test_bad_files.cpp pcl_mesh_decomp pcl_decomp_common pcl_io)
+
+# App level: each app on a bad file must exit non-zero (not by a signal) with an error.
+set(bad ${CMAKE_CURRENT_BINARY_DIR}/bad_files)
+set(pcd_header "# .PCD v0.7\nVERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\n")
+file(WRITE ${bad}/empty.off "")
+file(WRITE ${bad}/truncated.off "OFF\n4 4 6\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n")
+file(WRITE ${bad}/nan.off "OFF\n4 4 6\n0 0 0\nnan 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n")
+file(WRITE ${bad}/range.off "OFF\n4 4 6\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 9\n")
+file(WRITE ${bad}/points.off "OFF\n3 0 0\n0 0 0\n1 0 0\n0 1 0\n")
+file(WRITE ${bad}/tetra.off "OFF\n4 4 6\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n")
+file(WRITE ${bad}/truncated.ply "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\nproperty float z\nelement face 4\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0\n")
+file(WRITE ${bad}/mesh.xyz "0 0 0\n")
+file(WRITE ${bad}/empty.pcd "")
+file(WRITE ${bad}/garbage.pcd "hello world\n")
+file(WRITE ${bad}/truncated.pcd "${pcd_header}WIDTH 100\nHEIGHT 1\nPOINTS 100\nDATA binary\n123")
+file(WRITE ${bad}/few.pcd "${pcd_header}WIDTH 3\nHEIGHT 1\nPOINTS 3\nDATA ascii\n0 0 0\n1 0 0\n0 1 0\n")
+file(WRITE ${bad}/allnan.pcd "${pcd_header}WIDTH 3\nHEIGHT 1\nPOINTS 3\nDATA ascii\nnan nan nan\nnan nan nan\nnan nan nan\n")
+file(WRITE ${bad}/noxyz.pcd "# .PCD v0.7\nVERSION 0.7\nFIELDS intensity\nSIZE 4\nTYPE F\nCOUNT 1\nWIDTH 3\nHEIGHT 1\nPOINTS 3\nDATA ascii\n1\n2\n3\n")
+file(WRITE ${bad}/truncated_cloud.ply "ply\nformat binary_little_endian 1.0\nelement vertex 100\nproperty float x\nproperty float y\nproperty float z\nend_header\n12")
+file(WRITE ${bad}/bad.seg "0\nx\n1\n")
+file(WRITE ${bad}/short.seg "0\n1\n")
+file(MAKE_DIRECTORY ${bad}/eval_off ${bad}/eval_seg/1 ${bad}/eval_pred)
+file(WRITE ${bad}/eval_off/1.off "OFF\n4 4 6\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n")
+file(WRITE ${bad}/eval_seg/1/1_0.seg "0\n0\n1\n1\n")
+file(WRITE ${bad}/eval_pred/1.seg "0\n1\n")
+
+# name | app target | arguments (comma-separated) | regular expression the output must match
+set(samples ${PROJECT_SOURCE_DIR}/samples)
+set(app_cases
+  "decompose_missing|mesh_decompose|--method,fuzzy,${bad}/nonexistent.off,-o,out.seg|cannot open"
+  "decompose_empty_fuzzy|mesh_decompose|--method,fuzzy,${bad}/empty.off,-o,out.seg|empty.off"
+  "decompose_truncated_fuzzy|mesh_decompose|--method,fuzzy,${bad}/truncated.off,-o,out.seg|truncated.off:[0-9]+: truncated"
+  "decompose_truncated_critical|mesh_decompose|--method,critical,${bad}/truncated.off,-o,out.seg|truncated.off:[0-9]+: truncated"
+  "decompose_nan_critical|mesh_decompose|--method,critical,${bad}/nan.off,-o,out.seg|nan.off.*finite"
+  "decompose_range_fuzzy|mesh_decompose|--method,fuzzy,${bad}/range.off,-o,out.seg|range.off:[0-9]+: face 3 refers to vertex 9"
+  "decompose_points_fuzzy|mesh_decompose|--method,fuzzy,${bad}/points.off,-o,out.seg|0 faces|no faces"
+  "decompose_points_critical|mesh_decompose|--method,critical,${bad}/points.off,-o,out.seg|0 faces|no faces"
+  "decompose_truncated_ply|mesh_decompose|--method,fuzzy,${bad}/truncated.ply,-o,out.seg|truncated.ply"
+  "decompose_extension|mesh_decompose|--method,fuzzy,${bad}/mesh.xyz,-o,out.seg|give exactly one input mesh"
+  "decompose_method|mesh_decompose|--method,nope,${bad}/tetra.off,-o,out.seg|--method must be"
+  "decompose_k|mesh_decompose|--method,fuzzy,-k,0,${bad}/tetra.off,-o,out.seg|-k must be"
+  "decompose_no_output|mesh_decompose|--method,fuzzy,${bad}/tetra.off|-o OUTPUT is required"
+  "decompose_bad_batch|mesh_decompose|--method,fuzzy,--batch,${bad}/eval_seg,-o,outdir|no mesh files"
+  "decompose_write|mesh_decompose|--method,fuzzy,${bad}/tetra.off,-o,/nonexistent/dir/out.seg|nonexistent"
+  "mesh_info_truncated|mesh_info|${bad}/truncated.off|truncated.off:[0-9]+: truncated"
+  "skeleton_truncated|mesh_control_skeleton|${bad}/truncated.off,-o,skel|truncated.off:[0-9]+: truncated"
+  "sdau_missing|pcl_sdau_segment|${bad}/nonexistent.pcd,-o,out.pcd|cannot read"
+  "sdau_empty|pcl_sdau_segment|${bad}/empty.pcd,-o,out.pcd|cannot read"
+  "sdau_garbage|pcl_sdau_segment|${bad}/garbage.pcd,-o,out.pcd|cannot read"
+  "sdau_truncated|pcl_sdau_segment|${bad}/truncated.pcd,-o,out.pcd|cannot read"
+  "sdau_truncated_ply|pcl_sdau_segment|${bad}/truncated_cloud.ply,-o,out.pcd|cannot read"
+  "sdau_few|pcl_sdau_segment|${bad}/few.pcd,-o,out.pcd|fewer than k"
+  "sdau_allnan|pcl_sdau_segment|${bad}/allnan.pcd,-o,out.pcd|no points"
+  "sdau_noxyz|pcl_sdau_segment|${bad}/noxyz.pcd,-o,out.pcd|no x, y and z fields"
+  "sdau_markers|pcl_sdau_segment|${samples}/star_cloud.pcd,-o,out.pcd,--markers,nope|--markers must be"
+  "sdau_views|pcl_sdau_segment|${samples}/star_cloud.pcd,-o,out.pcd,--views,0|views must be"
+  "sdau_k|pcl_sdau_segment|${samples}/star_cloud.pcd,-o,out.pcd,-k,3|number of neighbours"
+  "sdau_skeleton_labels|pcl_sdau_skeleton|${samples}/star_cloud.pcd,--labels,${bad}/short.seg,-o,skel|short.seg"
+  "sdau_skeleton_bad_labels|pcl_sdau_skeleton|${samples}/star_cloud.pcd,--labels,${bad}/bad.seg,-o,skel|bad.seg:2: expected one integer"
+  "sdau_skeleton_garbage|pcl_sdau_skeleton|${bad}/garbage.pcd,-o,skel|cannot read"
+  "seg_eval_short|mesh_seg_eval|${bad}/eval_off,${bad}/eval_seg,${bad}/eval_pred|1.seg"
+  "seg_eval_missing|mesh_seg_eval|${bad}/nonexistent,${bad}/eval_seg,${bad}/eval_pred|nonexistent"
+)
+foreach(case ${app_cases})
+  string(REPLACE "|" ";" fields "${case}")
+  list(GET fields 0 name)
+  list(GET fields 1 app)
+  list(GET fields 2 args)
+  list(SUBLIST fields 3 -1 expect)
+  string(REPLACE ";" "|" expect "${expect}") # alternatives in the regular expression
+  if(TARGET ${app})
+    add_test(NAME app_bad_${name}
+      COMMAND ${CMAKE_COMMAND} -DAPP=$<TARGET_FILE:${app}> "-DARGS=${args}" "-DEXPECT=${expect}"
+              -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/app_bad_${name}
+              -P ${CMAKE_CURRENT_SOURCE_DIR}/robustness/run_app_expect_error.cmake)
+    set_tests_properties(app_bad_${name} PROPERTIES LABELS robustness)
+  endif()
+endforeach()
+
+# Every PSB mesh through all three methods (skips without ../shared/psb); one CTest test per
+# category, label psb.
+add_executable(test_psb_all_methods robustness/test_psb_all_methods.cpp)
+target_link_libraries(test_psb_all_methods PRIVATE GTest::gtest_main pcl_mesh_decomp pcl_sdau)
+target_compile_definitions(test_psb_all_methods PRIVATE
+  SHAPE_DECOMP_PSB_DIR="${PROJECT_SOURCE_DIR}/../shared/psb")
+gtest_discover_tests(test_psb_all_methods DISCOVERY_TIMEOUT 60 PROPERTIES LABELS psb)
