@@ -24,6 +24,7 @@
 #include <Eigen/Geometry>
 
 #include <cmath>
+#include <limits>
 #include <map>
 #include <memory>
 #include <set>
@@ -724,6 +725,9 @@ TEST_F (CriticalPointDecompositionTest, BadInputGivesErrorsAndEmptyResults)
   cpd.setMinContourConcavity (-0.1);
   EXPECT_FALSE (cpd.segment (parts));
   cpd.setMinContourConcavity (0.0);
+  cpd.setMaxSmoothCutRatio (0.0);
+  EXPECT_FALSE (cpd.segment (parts));
+  cpd.setMaxSmoothCutRatio (7.0);
   EXPECT_TRUE (cpd.segment (parts));
   auto empty_poly = std::make_shared<pcl::PolygonMesh> ();
   cpd.setInputMesh (pcl::PolygonMesh::ConstPtr (empty_poly));
@@ -785,4 +789,26 @@ TEST_F (CriticalPointDecompositionTest, PsbInvariants)
     EXPECT_LE (parts.size (), 12u) << id;
     EXPECT_TRUE (everyPartConnected (*mesh, cpd.getFaceLabels ())) << id;
   }
+}
+
+TEST_F (CriticalPointDecompositionTest, PsbTableTopStaysWholeWithTheSmoothCutDrop)
+{
+  // PSB 141, a table: without the smooth-cut drop a flood takes about a quarter of the top
+  // and ends on no crease with a wide front; with it that flood is undone and the top (the
+  // first human's segment 0) stays in one part.
+  const std::string base = std::string (SHAPE_DECOMP_PSB_DIR);
+  auto mesh = std::make_shared<TriangleMesh> ();
+  std::string error;
+  std::vector<int> truth;
+  if (!pcl::mesh_decomp::loadMesh (base + "/off/141.off", *mesh, error) ||
+      !pcl::decomp::readLabels (base + "/seg/141/141_0.seg", truth, error, static_cast<long> (mesh->numFaces ())))
+    GTEST_SKIP () << "PSB split not found";
+  CriticalPointDecomposition cpd;
+  cpd.setInputMesh (mesh);
+  std::vector<pcl::PointIndices> parts;
+  ASSERT_TRUE (cpd.segment (parts));
+  EXPECT_GT (dominantParts (truth, cpd.getFaceLabels ())[0].second, 0.95);
+  cpd.setMaxSmoothCutRatio (std::numeric_limits<double>::infinity ());
+  ASSERT_TRUE (cpd.segment (parts));
+  EXPECT_LT (dominantParts (truth, cpd.getFaceLabels ())[0].second, 0.9);
 }
