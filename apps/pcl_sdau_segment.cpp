@@ -73,6 +73,7 @@ printHelp (const char* program)
   print_info ("  --merge_concave F        merge parts with < F concave boundary (default %.2f)\n", d.getMergeConcaveFraction ());
   print_info ("  --min_part F             parts below F * points are merged (default %.4f)\n", d.getMinPartFraction ());
   print_info ("  --no_orient              trust the input's normal_x/y/z fields as outward\n");
+  print_info ("  --noise_neighbours F     heavy noise (median k_p > 0.05): fits use F (k + 1) neighbours, <= 1 off (default %d)\n", d.getNoiseNeighbourFactor ());
   print_info ("  --threads N              threads for the per-point steps, 0 = automatic (default %u)\n", d.getNumberOfThreads ());
   print_info ("  --skeleton PREFIX        also write PREFIX_skeleton.ply/.json, PREFIX_skeleton_full.ply,\n"
               "                           PREFIX_graph.dot/.json (skeleton and semantic graph)\n");
@@ -181,6 +182,9 @@ main (int argc, char** argv)
     return 1;
   }
   sdau.setNumberOfThreads (static_cast<unsigned int> (threads));
+  int noise_neighbours = sdau.getNoiseNeighbourFactor ();
+  pcl::console::parse_argument (argc, argv, "--noise_neighbours", noise_neighbours);
+  sdau.setNoiseNeighbourFactor (noise_neighbours);
 
   pcl::console::TicToc tt;
   tt.tic ();
@@ -230,8 +234,10 @@ main (int argc, char** argv)
     return 1;
   }
   const pcl::SDAUStageTimings& t = sdau.getStageTimings ();
-  print_info ("%zu parts from %zu markers; spacing %g; concavity threshold %g\n", parts.size (),
-              sdau.getMarkers ().size (), sdau.getSpacing (), sdau.getUsedConcavityThreshold ());
+  print_info ("%zu parts from %zu markers; spacing %g; concavity threshold %g; noise level %g "
+              "(median k_p); fits on %d neighbours\n",
+              parts.size (), sdau.getMarkers ().size (), sdau.getSpacing (),
+              sdau.getUsedConcavityThreshold (), sdau.getNoiseLevel (), sdau.getFitNeighbours ());
   print_info ("Timings (ms): knn %.1f  normals %.1f  curvature %.1f  contour %.1f  hull %.1f  "
               "clustering %.1f  geodesic markers %.1f  growing %.1f  merging %.1f  total %.1f\n",
               t.knn, t.normals, t.curvature, t.contour, t.hull, t.clustering, t.markers, t.growing,

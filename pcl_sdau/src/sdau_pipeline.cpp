@@ -16,6 +16,7 @@
 
 #include <pcl/features/cubic_curvature_estimation.h>
 #include <pcl/features/normal_3d.h>
+#include <pcl/search/kdtree.h>
 
 #include <pcl/common/centroid.h>
 #include <pcl/console/print.h>
@@ -107,6 +108,40 @@ runPipeline (const pcl::PointCloud<pcl::PointXYZ>& points,
   res.graph = buildKnnGraph (neighbours, sqr_distances, max_distance, threads);
   res.timings.knn = clock.lap ();
 
+  // Normal variation first: its median is the noise estimate the next steps adapt to.
+  computeNormalVariation (points, neighbours, res.variation, res.variation_variance, threads);
+  if (!res.variation.empty ())
+  {
+    std::vector<float> kp (res.variation);
+    std::nth_element (kp.begin (), kp.begin () + kp.size () / 2, kp.end ());
+    res.noise_level = std::max (0.0f, kp[kp.size () / 2]);
+  }
+  // Heavy noise (sigma near the spacing; clean samples stay below 0.005, 0.1 % noise below
+  // 0.02) drowns the shape in k-neighbourhoods: k_p ~ (sigma / h)^2. Normals and the cubic
+  // fit then use wider neighbourhoods, which divide the curvature noise by about the cube
+  // of the radius ratio; the graph, the contour and the growth keep the k neighbours.
+  const std::vector<pcl::Indices>* fit = &neighbours;
+  std::vector<pcl::Indices> wide;
+  res.fit_neighbours = neighbours.empty () ? 0 : static_cast<int> (neighbours[0].size ());
+  if (par.noise_neighbour_factor > 1 && res.noise_level > 0.05 && !neighbours.empty ())
+  {
+    const int k_wide = static_cast<int> (std::min<std::size_t> (
+        n, static_cast<std::size_t> (par.noise_neighbour_factor) * neighbours[0].size ()));
+    pcl::PointCloud<pcl::PointXYZ>::Ptr shared (new pcl::PointCloud<pcl::PointXYZ> (points));
+    pcl::search::KdTree<pcl::PointXYZ> tree;
+    tree.setInputCloud (shared);
+    wide.resize (n);
+#pragma omp parallel num_threads (threads)
+    {
+      std::vector<float> d2;
+#pragma omp for schedule (static)
+      for (std::ptrdiff_t t = 0; t < static_cast<std::ptrdiff_t> (n); ++t)
+        tree.nearestKSearch ((*shared)[visit[t]], k_wide, wide[visit[t]], d2);
+    }
+    fit = &wide;
+    res.fit_neighbours = k_wide;
+  }
+
   // 2. Normals.
   res.normals.resize (n);
   if (input_normals)
@@ -122,8 +157,8 @@ runPipeline (const pcl::PointCloud<pcl::PointXYZ>& points,
       pcl::Normal& nrm = res.normals[i];
       EIGEN_ALIGN16 Eigen::Matrix3f covariance;
       Eigen::Vector4f centroid;
-      if (neighbours[i].size () < 3 ||
-          pcl::computeMeanAndCovarianceMatrix (points, neighbours[i], covariance, centroid) == 0)
+      if ((*fit)[i].size () < 3 ||
+          pcl::computeMeanAndCovarianceMatrix (points, (*fit)[i], covariance, centroid) == 0)
       {
         nrm.normal_x = nrm.normal_y = nrm.normal_z = nrm.curvature =
             std::numeric_limits<float>::quiet_NaN ();
@@ -149,7 +184,7 @@ runPipeline (const pcl::PointCloud<pcl::PointXYZ>& points,
       Eigen::Vector3f dir;
       cubic.computePointCurvatures (points[i].getVector3fMap (),
                                     res.normals[i].getNormalVector3fMap (), points, res.normals,
-                                    neighbours[i], k1, k2, dir);
+                                    (*fit)[i], k1, k2, dir);
       pcl::PrincipalCurvatures& c = res.curvatures[i];
       c.principal_curvature_x = dir.x ();
       c.principal_curvature_y = dir.y ();
@@ -157,7 +192,6 @@ runPipeline (const pcl::PointCloud<pcl::PointXYZ>& points,
       c.pc1 = k1;
       c.pc2 = k2;
     }
-    computeNormalVariation (points, neighbours, res.variation, res.variation_variance, threads);
   }
   res.timings.curvature = clock.lap ();
 
@@ -235,11 +269,7 @@ runPipeline (const pcl::PointCloud<pcl::PointXYZ>& points,
   // ~ sqrt (k_p) / h in units of the spacing (h ~ 2 s). The threshold follows the median k_p.
   double threshold = par.concavity_threshold;
   if (par.noise_factor > 0.0 && !res.variation.empty ())
-  {
-    std::vector<float> kp (res.variation);
-    std::nth_element (kp.begin (), kp.begin () + kp.size () / 2, kp.end ());
-    threshold = std::max (threshold, par.noise_factor * 0.5 * std::sqrt (std::max (0.0f, kp[kp.size () / 2])));
-  }
+    threshold = std::max (threshold, par.noise_factor * 0.5 * std::sqrt (static_cast<float> (res.noise_level)));
   res.concavity_threshold = threshold;
   std::vector<char> concave;
   const std::vector<char> stop =

@@ -10,6 +10,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <limits>
@@ -124,12 +125,61 @@ TEST (SDAUSegmentation, GeneratedSamples)
     GTEST_SKIP () << "no generated samples in " << SHAPE_DECOMP_SAMPLES_DIR;
 }
 
-// Known failure: with 1 % noise the curvature noise still breeds extra parts (table 4-11,
-// star 3-18 depending on the noise factor) although the threshold adapts to the noise.
+// Known failure: with 1 % noise (sigma about one spacing) the wider fits of heavy noise bring
+// the table to its 5 parts (1-RI 0.074, from 12 parts and 0.59), but the star still comes out
+// in 10 parts (1-RI 0.102, from 18 and 0.192) and the humanoid in 5 (0.147, from 7 and 0.213).
 TEST (SDAUSegmentation, DISABLED_GeneratedSamplesOnePercentNoise)
 {
   if (!checkGeneratedSamples ({"_noise1"}))
     GTEST_SKIP () << "no generated samples in " << SHAPE_DECOMP_SAMPLES_DIR;
+}
+
+TEST (SDAUSegmentation, HeavyNoiseWidensTheFits)
+{
+  // 1 % of the diagonal on 8000 points is about one spacing: the fits widen; 0.1 % not.
+  for (const double noise : {0.0, 0.001, 0.01})
+  {
+    const auto shape = sdau_test::sampleUnion (sdau_test::starParts (), 8000, 2, noise);
+    pcl::SDAUSegmentation<pcl::PointXYZ> sdau;
+    sdau.setInputCloud (shape.cloud);
+    std::vector<pcl::PointIndices> parts;
+    sdau.segment (parts);
+    ASSERT_FALSE (parts.empty ());
+    // The automatic k, plus the point itself.
+    const int k1 =
+        static_cast<int> (std::lround (4.0 * std::log10 (double (shape.cloud->size ())))) + 1;
+    if (noise < 0.005)
+    {
+      EXPECT_LT (sdau.getNoiseLevel (), 0.05) << noise;
+      EXPECT_EQ (sdau.getFitNeighbours (), k1) << noise;
+    }
+    else
+    {
+      EXPECT_GT (sdau.getNoiseLevel (), 0.05);
+      EXPECT_EQ (sdau.getFitNeighbours (), 8 * k1);
+    }
+    sdau.setNoiseNeighbourFactor (1);
+    sdau.segment (parts);
+    EXPECT_EQ (sdau.getFitNeighbours (), k1) << "factor 1 turns it off";
+  }
+}
+
+TEST (SDAUSegmentation, OnePercentNoiseTableKeepsItsParts)
+{
+  // Before the wider fits: 12 parts, 1-RI 0.59 (the top broke up).
+  const std::filesystem::path dir (SHAPE_DECOMP_SAMPLES_DIR);
+  const auto pcd = dir / "table_cloud_noise1.pcd", truth = dir / "table_cloud.labels";
+  if (!std::filesystem::exists (pcd) || !std::filesystem::exists (truth))
+    GTEST_SKIP () << "no generated samples in " << dir;
+  sdau_test::LabelledCloud shape;
+  ASSERT_EQ (pcl::io::loadPCDFile (pcd.string (), *shape.cloud), 0);
+  std::string error;
+  ASSERT_TRUE (pcl::decomp::readLabels (truth.string (), shape.labels, error,
+                                        static_cast<long> (shape.cloud->size ())));
+  const Result r = segment (shape.cloud);
+  EXPECT_EQ (r.parts, 5u);
+  EXPECT_EQ (bigParts (r.labels), 5u);
+  EXPECT_LT (sdau_test::randIndexError (r.labels, shape.labels), 0.12);
 }
 
 TEST (SDAUSegmentation, EveryPointLabelledOnceAndPartsConsistent)

@@ -193,6 +193,24 @@ public:
   double
   getNoiseFactor () const { return noise_factor_; }
 
+  /** \brief Heavy noise: when the median normal variation k_p exceeds 0.05 (noise sigma
+    * near the point spacing, e.g. 1 % of the bounding-box diagonal on 10k points), normals
+    * and the cubic fit use factor * (k + 1) neighbours instead of k + 1 (default 8; <= 1
+    * off). Clean and lightly noisy clouds are not affected. */
+  void
+  setNoiseNeighbourFactor (int factor) { noise_neighbour_factor_ = factor; }
+
+  int
+  getNoiseNeighbourFactor () const { return noise_neighbour_factor_; }
+
+  /** \brief The noise estimate of the last run: the median normal variation k_p. */
+  double
+  getNoiseLevel () const { return noise_level_; }
+
+  /** \brief Neighbours per point used by the normals and the cubic fit in the last run. */
+  int
+  getFitNeighbours () const { return fit_neighbours_; }
+
   /** \brief The concavity threshold of the last run, after the noise adaptation. */
   double
   getUsedConcavityThreshold () const { return used_concavity_threshold_; }
@@ -351,6 +369,7 @@ private:
   double merge_concave_fraction_ = 0.5;
   double min_part_fraction_ = 0.01;
   unsigned int threads_ = 1;
+  int noise_neighbour_factor_ = 8;
   pcl::Indices user_markers_;
 
   std::vector<int> labels_;
@@ -361,6 +380,8 @@ private:
   pcl::decomp::CsrGraph graph_;
   double spacing_ = 0.0;
   double used_concavity_threshold_ = 0.0;
+  double noise_level_ = 0.0;
+  int fit_neighbours_ = 0;
   SDAUStageTimings timings_;
 };
 } // namespace pcl

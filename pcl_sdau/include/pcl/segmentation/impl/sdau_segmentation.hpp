@@ -30,6 +30,8 @@ pcl::SDAUSegmentation<PointT>::clearResults ()
   graph_ = pcl::decomp::CsrGraph ();
   spacing_ = 0.0;
   used_concavity_threshold_ = 0.0;
+  noise_level_ = 0.0;
+  fit_neighbours_ = 0;
   timings_ = SDAUStageTimings ();
 }
 
@@ -224,6 +226,7 @@ pcl::SDAUSegmentation<PointT>::segment (std::vector<pcl::PointIndices>& parts)
   par.merge_concave_fraction = merge_concave_fraction_;
   par.min_part_fraction = min_part_fraction_;
   par.threads = threads_;
+  par.noise_neighbour_factor = noise_neighbour_factor_;
   sdau::PipelineResults res;
   if (!sdau::runPipeline (work, neighbours, sqr_distances, input_normals_ ? &work_normals : nullptr,
                           work_markers, par, res))
@@ -246,6 +249,8 @@ pcl::SDAUSegmentation<PointT>::segment (std::vector<pcl::PointIndices>& parts)
   graph_ = std::move (res.graph);
   spacing_ = res.spacing;
   used_concavity_threshold_ = res.concavity_threshold;
+  noise_level_ = res.noise_level;
+  fit_neighbours_ = res.fit_neighbours;
   timings_ = res.timings;
   timings_.knn += knn_ms;
   timings_.total =

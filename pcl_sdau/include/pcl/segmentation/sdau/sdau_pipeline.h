@@ -52,6 +52,7 @@ struct PipelineParameters
   double merge_concave_fraction = 0.5;
   double min_part_fraction = 0.01;
   unsigned int threads = 1; ///< 0 = automatic
+  int noise_neighbour_factor = 8; ///< wider fits under heavy noise (<= 1: off)
 };
 
 /** \brief Everything the pipeline computes; per-point arrays are in the order of points. */
@@ -65,6 +66,8 @@ struct PipelineResults
   pcl::decomp::CsrGraph graph;
   double spacing = 0.0;
   double concavity_threshold = 0.0; ///< the threshold used, after the noise adaptation
+  double noise_level = 0.0;         ///< median normal variation k_p (noise estimate)
+  int fit_neighbours = 0;           ///< neighbours per point of the normals and cubic fit
   SDAUStageTimings timings;
 };
 
