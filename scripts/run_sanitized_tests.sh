@@ -1,16 +1,26 @@
 #!/usr/bin/env bash
 # Builds the test suite with AddressSanitizer and UndefinedBehaviorSanitizer in build-asan/
-# and runs it (GUI tests excluded). Any sanitizer report fails the run.
+# (no viewers) and runs it without the GUI tests. Any sanitizer report fails the run: UBSan
+# does not recover (-fno-sanitize-recover), ASan aborts on the first error. SANITIZE_PSB=0
+# also leaves out the tests labelled psb (the whole benchmark split, the slowest part).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build=${ASAN_BUILD_DIR:-build-asan}
 if [[ ! -f $build/CMakeCache.txt ]]; then
-  cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-    "-DCMAKE_CXX_FLAGS=-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer" \
+  # -O1 keeps the instrumented build and run fast enough for CI; the frame pointer gives
+  # readable stacks.
+  cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSHAPE_DECOMP_BUILD_VIEWERS=OFF \
+    "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG" \
+    "-DCMAKE_CXX_FLAGS=-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer" \
     "-DCMAKE_EXE_LINKER_FLAGS=-fsanitize=address,undefined" \
     "-DCMAKE_SHARED_LINKER_FLAGS=-fsanitize=address,undefined" >/dev/null
 fi
 cmake --build "$build" -j2
 # Leaks inside VTK/PCL singletons are not ours to fix; heap errors and UB anywhere still fail.
-export ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
-(cd "$build" && ctest --output-on-failure -j2 --timeout 1800 -LE gui)
+export ASAN_OPTIONS=detect_leaks=0:abort_on_error=1:halt_on_error=1
+export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+exclude=gui
+[[ ${SANITIZE_PSB:-1} != 0 ]] || exclude="gui|psb"
+# downstream_find_package builds a plain (uninstrumented) project against the installed
+# libraries, which cannot link against sanitized ones; the normal run covers it.
+(cd "$build" && ctest --output-on-failure -j2 --timeout 1800 -LE "$exclude" -E '^downstream_find_package$')
