@@ -8,6 +8,7 @@
 #include "cloud_peers.h"
 
 #include <pcl/decomp/label_io.h>
+#include <pcl/decomp/pcd_check.h>
 
 #include <pcl/common/point_tests.h>
 #include <pcl/console/parse.h>
@@ -90,7 +91,15 @@ loadCloud (const std::string& path, pcl::PointCloud<pcl::PointXYZ>& cloud)
   if (ext == ".ply" || ext == ".PLY")
     rc = pcl::io::loadPLYFile (path, cloud);
   else
+  {
+    std::string error; // PCL's PCD reader crashes on some broken files: check first
+    if (!pcl::decomp::checkPcdFile (path, error))
+    {
+      pcl::console::print_error ("Error: %s\n", error.c_str ());
+      return false;
+    }
     rc = pcl::io::loadPCDFile (path, cloud);
+  }
   return rc >= 0;
 }
 

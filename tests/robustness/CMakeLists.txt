@@ -63,6 +63,8 @@ set(app_cases
   "sdau_skeleton_bad_labels|pcl_sdau_skeleton|${samples}/star_cloud.pcd,--labels,${bad}/bad.seg,-o,skel|bad.seg:2: expected one integer"
   "sdau_skeleton_garbage|pcl_sdau_skeleton|${bad}/garbage.pcd,-o,skel|cannot read"
   "seg_eval_short|mesh_seg_eval|${bad}/eval_off,${bad}/eval_seg,${bad}/eval_pred|1.seg"
+  "peer_empty|cloud_peer_segment|--method,one,${bad}/empty.pcd,-o,out.pcd|empty.pcd: empty file"
+  "peer_garbage|cloud_peer_segment|--method,one,${bad}/garbage.pcd,-o,out.pcd|not a PCD header keyword"
   "seg_eval_missing|mesh_seg_eval|${bad}/nonexistent,${bad}/eval_seg,${bad}/eval_pred|nonexistent"
 )
 foreach(case ${app_cases})

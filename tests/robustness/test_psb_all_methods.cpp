@@ -16,6 +16,7 @@
 
 #include <filesystem>
 #include <memory>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -35,6 +36,13 @@ const Category categories[] = {
     {"Chair", 101},    {"Octopus", 121}, {"Table", 141},   {"Teddy", 161},     {"Hand", 181},
     {"Plier", 201},    {"Fish", 221},   {"Bird", 241},     {"Armadillo", 281}, {"Bust", 301},
     {"Mech", 321},     {"Bearing", 341}, {"Vase", 361},    {"Fourleg", 381}};
+
+/** Names the category in test listings instead of its bytes. */
+void
+PrintTo (const Category& c, std::ostream* os)
+{
+  *os << c.name;
+}
 
 /** Every element in exactly one part, and labels[i] the index of that part. */
 ::testing::AssertionResult
