@@ -145,7 +145,9 @@ public:
   double getMinAverageDistance () const { return min_avg_distance_; }
 
   /** \brief Stop when the dihedral-angle spread of a patch, the robust maximum of its concave
-    * dihedral angles, is below this angle (radians). Default 0.35 (20 degrees). */
+    * dihedral angles, is below this angle (radians). Default 0.2 (11.5 degrees; dev split,
+    * 1-RI with a leaf merge of 2: 0 gives 0.188, 0.1 0.183, 0.2 0.182, 0.35 0.186, 0.5
+    * 0.259; without the leaf merge 0.35 was best). */
   void setMinDihedralSpread (double radians) { min_dihedral_spread_ = radians; }
   double getMinDihedralSpread () const { return min_dihedral_spread_; }
 
@@ -171,15 +173,15 @@ public:
     * level including the top one, cuts through smooth or convex surface (cup walls, table
     * tops and rims, fish bodies); merged leaves hang under their lowest common ancestor.
     * With setSplitComponents, a component keeps two leaves at least. 0 disables (the paper's
-    * behaviour). Default 2 (dev split, 1-RI with automatic k: off 0.225 (with the component
-    * split 0.223), on 0.186; 3 gives 0.186 with fewer parts). */
+    * behaviour). Default 3 (dev split, 1-RI with automatic k and the other defaults: 0
+    * (off) 0.224 with 10.5 parts per model, 2 0.182, 3 0.180 with 8.2, 4 0.181). */
   void setLeafMergeConcavity (double value) { leaf_merge_concavity_ = value; }
   double getLeafMergeConcavity () const { return leaf_merge_concavity_; }
 
   /** \brief A weak boundary is still kept when its length over the square root of the smaller
     * leaf's area is below this (a limb or handle on a smooth joint; a cylinder of radius r
     * and length h cut off gives sqrt (2 pi r / h)). 0: no boundary is protected. Default 2
-    * (dev split: 0 gives 0.196, 1.5 0.198, 2.5 0.189). */
+    * (dev split: 1.5 gives 0.180 with 7.4 parts per model, 2 0.180 with 8.2, 2.5 0.185). */
   void setLeafMergeProtrusion (double value) { leaf_merge_protrusion_ = value; }
   double getLeafMergeProtrusion () const { return leaf_merge_protrusion_; }
 
@@ -188,7 +190,8 @@ public:
     * a crumb that the clean-up removes), split it with a given k of 2, then 3, then 4, and
     * recurse as usual; a component without any concave arc (a plane, a convex body) stays
     * whole. No benchmark object is one part; one part scores 0.74 (1-RI) on the
-    * dev split's teddy 163 and bird 241. false is the paper's behaviour. Default true. */
+    * dev split's teddy 163 and bird 241 (all models: 0.183 without, 0.180 with). false is the
+    * paper's behaviour. Default true. */
   void setSplitComponents (bool split) { split_components_ = split; }
   bool getSplitComponents () const { return split_components_; }
 
@@ -270,9 +273,9 @@ private:
   int max_depth_ = 3;
   double min_rep_distance_ = 0.15;
   double min_avg_distance_ = 0.1;
-  double min_dihedral_spread_ = 0.35;
+  double min_dihedral_spread_ = 0.2;
   double min_boundary_concavity_ = 2.0;
-  double leaf_merge_concavity_ = 2.0;
+  double leaf_merge_concavity_ = 3.0;
   double leaf_merge_protrusion_ = 2.0;
   bool split_components_ = true;
   bool star_shaped_ = false;
