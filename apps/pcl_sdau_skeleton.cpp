@@ -123,6 +123,12 @@ main (int argc, char** argv)
     print_error ("Error: cannot read %s\n", input.c_str ());
     return 1;
   }
+  if (pcl::getFieldIndex (blob, "x") < 0 || pcl::getFieldIndex (blob, "y") < 0 ||
+      pcl::getFieldIndex (blob, "z") < 0)
+  {
+    print_error ("Error: %s has no x, y and z fields\n", input.c_str ());
+    return 1;
+  }
   pcl::PointCloud<pcl::PointXYZ>::Ptr cloud (new pcl::PointCloud<pcl::PointXYZ>);
   pcl::fromPCLPointCloud2 (blob, *cloud);
   std::vector<int> labels;

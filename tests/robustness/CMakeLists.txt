@@ -61,6 +61,7 @@ set(app_cases
   "sdau_k|pcl_sdau_segment|${samples}/star_cloud.pcd,-o,out.pcd,-k,3|number of neighbours"
   "sdau_skeleton_labels|pcl_sdau_skeleton|${samples}/star_cloud.pcd,--labels,${bad}/short.seg,-o,skel|short.seg"
   "sdau_skeleton_bad_labels|pcl_sdau_skeleton|${samples}/star_cloud.pcd,--labels,${bad}/bad.seg,-o,skel|bad.seg:2: expected one integer"
+  "sdau_skeleton_noxyz|pcl_sdau_skeleton|${bad}/noxyz.pcd,--labels,${bad}/short.seg,-o,skel|no x, y and z fields"
   "sdau_skeleton_garbage|pcl_sdau_skeleton|${bad}/garbage.pcd,-o,skel|cannot read"
   "seg_eval_short|mesh_seg_eval|${bad}/eval_off,${bad}/eval_seg,${bad}/eval_pred|1.seg"
   "peer_empty|cloud_peer_segment|--method,one,${bad}/empty.pcd,-o,out.pcd|empty.pcd: empty file"
