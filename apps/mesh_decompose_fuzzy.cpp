@@ -53,6 +53,8 @@ printOptions ()
   print_info ("  --simplify N            decompose a decimated copy of about N faces when the mesh\n"
               "                          has more, then project and recut; 0 off (default %d)\n",
               d.getSimplificationTarget ());
+  print_info ("  --simplify-above M      only meshes of more than M faces are simplified (default %d)\n",
+              d.getSimplificationThreshold ());
   print_info ("  --band B                refinement band half width, in simplified mean edge\n"
               "                          lengths; 0 keeps the projected labels (default %g)\n",
               d.getRefinementBand ());
@@ -69,11 +71,13 @@ run (int argc, char** argv, const std::shared_ptr<const pcl::mesh_decomp::Triang
   double spread = d.getMinDihedralSpread (), concavity = d.getMinBoundaryConcavity (), area = d.getMinPatchArea ();
   int max_k = d.getMaxPatchesPerLevel (), iterations = d.getMaxIterations (), samples = d.getAverageDistanceSamples ();
   int depth = d.getMaxDepth (), faces = d.getMinPatchFaces (), level = -1;
-  int simplify = d.getSimplificationTarget ();
+  int simplify = d.getSimplificationTarget (), simplify_above = d.getSimplificationThreshold ();
   double band = d.getRefinementBand ();
   pcl::console::parse_argument (argc, argv, "--simplify", simplify);
+  pcl::console::parse_argument (argc, argv, "--simplify-above", simplify_above);
   pcl::console::parse_argument (argc, argv, "--band", band);
   d.setSimplificationTarget (simplify);
+  d.setSimplificationThreshold (simplify_above);
   d.setRefinementBand (band);
   pcl::console::parse_argument (argc, argv, "--delta", delta);
   pcl::console::parse_argument (argc, argv, "--eta", eta);

@@ -109,6 +109,7 @@ runWhole (const std::shared_ptr<const TriangleMesh>& mesh, int target)
   std::vector<pcl::PointIndices> parts;
   pcl::FuzzyCutDecomposition d;
   d.setSimplificationTarget (target);
+  d.setSimplificationThreshold (0);
   const auto t = bench::bestOf (1, [&] {
     d.setInputMesh (mesh);
     d.segment (parts);

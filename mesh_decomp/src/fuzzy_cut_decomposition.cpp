@@ -150,9 +150,10 @@ FuzzyCutDecomposition::segment (std::vector<pcl::PointIndices>& parts)
       !checkParameter (min_patch_faces_ >= 1, "minimum patch faces must be >= 1") ||
       !checkParameter (simplification_target_ == 0 || simplification_target_ >= 100,
                        "simplification target must be 0 or >= 100") ||
+      !checkParameter (simplification_threshold_ >= 0, "simplification threshold must be >= 0") ||
       !checkParameter (refinement_band_ >= 0.0, "refinement band must be >= 0"))
     return false;
-  if (simplification_target_ > 0 && mesh_->numFaces () > static_cast<std::size_t> (simplification_target_))
+  if (usesMultiResolution ())
     return segmentMultiResolution (parts);
   prepare ();
 

@@ -49,9 +49,16 @@ FuzzyCutDecomposition::TriangleMeshConstPtr
 FuzzyCutDecomposition::getSimplifiedMesh () const
 {
   const bool multires = valid_ && mesh_ && multires_ && simplification_target_ == multires_->target &&
-                        simplification_target_ > 0 &&
-                        mesh_->numFaces () > static_cast<std::size_t> (simplification_target_);
+                        usesMultiResolution ();
   return multires ? multires_->simplified : TriangleMeshConstPtr ();
+}
+
+bool
+FuzzyCutDecomposition::usesMultiResolution () const
+{
+  const std::size_t faces = mesh_ ? mesh_->numFaces () : 0;
+  return simplification_target_ > 0 && faces > static_cast<std::size_t> (simplification_target_) &&
+         faces > static_cast<std::size_t> (std::max (0, simplification_threshold_));
 }
 
 bool

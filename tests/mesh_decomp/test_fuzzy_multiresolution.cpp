@@ -124,6 +124,7 @@ decompose (const TriangleMesh& mesh, int target, int k = -1)
 {
   pcl::FuzzyCutDecomposition d;
   d.setSimplificationTarget (target);
+  d.setSimplificationThreshold (0);
   d.setNumberOfParts (k);
   d.setInputMesh (std::make_shared<const TriangleMesh> (mesh));
   Decomposition run;
@@ -439,6 +440,7 @@ TEST (FuzzyMultiResolution, DeterministicAndReusable)
   // One object, parameters changed between runs: the same as a fresh object.
   pcl::FuzzyCutDecomposition d;
   d.setSimplificationTarget (4000);
+  d.setSimplificationThreshold (0);
   d.setInputMesh (std::make_shared<const TriangleMesh> (fine));
   std::vector<pcl::PointIndices> parts;
   d.setNumberOfParts (6);
@@ -509,4 +511,15 @@ TEST (FuzzyMultiResolution, BadParametersAndSmallMeshes)
   EXPECT_FALSE (d.getSimplifiedMesh ());
   const Decomposition direct = decompose (mesh, 0);
   EXPECT_EQ (d.getFaceLabels (), direct.labels);
+  // By default only meshes above the threshold are simplified: the table is above the
+  // target but below the threshold.
+  pcl::FuzzyCutDecomposition defaults;
+  defaults.setSimplificationTarget (1000);
+  ASSERT_LT (mesh.numFaces (), static_cast<std::size_t> (defaults.getSimplificationThreshold ()));
+  defaults.setInputMesh (std::make_shared<const TriangleMesh> (mesh));
+  ASSERT_TRUE (defaults.segment (parts));
+  EXPECT_FALSE (defaults.getSimplifiedMesh ());
+  EXPECT_EQ (defaults.getFaceLabels (), direct.labels);
+  defaults.setSimplificationThreshold (-1);
+  EXPECT_FALSE (defaults.segment (parts));
 }

@@ -204,20 +204,25 @@ public:
   void setMinPatchFaces (int n) { min_patch_faces_ = n; }
   int getMinPatchFaces () const { return min_patch_faces_; }
 
-  /** \brief Multi-resolution (Katz-Tal section 5): a mesh with more faces than this is
-    * decomposed on a quadric-decimated copy of about this many faces (each connected
-    * component decimated on its own); the labels are carried to the input faces through the
-    * closest simplified face of the same component, and the cuts are recomputed on the input
-    * inside a band around the carried boundaries. Every result (labels, hierarchy faces,
-    * representatives, fuzzy regions) is then on the input mesh; the face-count parameters
-    * (setMinPatchFaces) still count input faces. 0 disables; >= 100 otherwise. Default 0
-    * (off), by measurement: on the PSB dev split a target of 20000 (31 of 76 meshes above it)
-    * gives the same 1-RI (0.224 against 0.225) for 11-27 % more CPU, since decimation and
-    * projection cost as much as they save below about 100k faces; at 500k faces it takes a
-    * third of the direct CPU time and 60 % of its memory (bench_fuzzy_large). Set 20000 for
-    * meshes of 100k faces and more. */
+  /** \brief Multi-resolution (Katz-Tal section 5): a mesh with more faces than both this
+    * target and the simplification threshold is decomposed on a quadric-decimated copy of
+    * about this many faces (each connected component decimated on its own); the labels are
+    * carried to the input faces through the closest simplified face of the same component,
+    * and the cuts are recomputed on the input inside a band around the carried boundaries.
+    * Every result (labels, hierarchy faces, representatives, fuzzy regions) is then on the
+    * input mesh; the face-count parameters (setMinPatchFaces) still count input faces.
+    * 0 disables; >= 100 otherwise. Default 20000: at 500k faces this takes a third of the
+    * direct CPU time and 60 % of its memory (bench_fuzzy_large). */
   void setSimplificationTarget (int faces) { simplification_target_ = faces; }
   int getSimplificationTarget () const { return simplification_target_; }
+
+  /** \brief Meshes with at most this many faces are decomposed directly whatever the
+    * target, >= 0. Default 100000, by measurement: on the PSB dev split (all below 100k
+    * faces) a target of 20000 applied to the 31 of 76 meshes above it gives the same 1-RI
+    * (0.224 against 0.225) for 11-27 % more CPU, since decimation and projection cost as
+    * much as they save on meshes of that size. */
+  void setSimplificationThreshold (int faces) { simplification_threshold_ = faces; }
+  int getSimplificationThreshold () const { return simplification_threshold_; }
 
   /** \brief Half width of the refinement band of the multi-resolution scheme, in mean edge
     * lengths of the simplified mesh, >= 0 (0: the projected labels are kept). Default 2. */
@@ -247,6 +252,8 @@ public:
 
 private:
   struct MultiResolutionState;
+  /** \brief True when the input goes through the multi-resolution scheme. */
+  bool usesMultiResolution () const;
   bool segmentMultiResolution (std::vector<pcl::PointIndices>& parts);
   bool prepare ();
   void splitNode (pcl::index_t node, int forced_k, double root_avg_distance, double root_gap,
@@ -283,7 +290,8 @@ private:
   double min_patch_area_ = 0.01;
   int min_patch_faces_ = 40;
 
-  int simplification_target_ = 0;
+  int simplification_target_ = 20000;
+  int simplification_threshold_ = 100000;
   double refinement_band_ = 2.0;
   // Simplified mesh, projection and its graphs, kept across runs (fuzzy_cut_multiresolution.cpp).
   std::shared_ptr<MultiResolutionState> multires_;
