@@ -221,7 +221,8 @@ main (int argc, char** argv)
     const Job& job = jobs[j];
     auto mesh = std::make_shared<pcl::mesh_decomp::TriangleMesh> ();
     std::string error;
-    if (!pcl::mesh_decomp::loadMesh (job.input.string (), *mesh, error))
+    pcl::mesh_decomp::MeshReadReport read;
+    if (!pcl::mesh_decomp::loadMesh (job.input.string (), *mesh, error, &read))
     {
       print_error ("Error: %s\n", error.c_str ());
       ++failures;
@@ -250,7 +251,17 @@ main (int argc, char** argv)
       continue;
     }
     const std::size_t parts = std::set<int> (labels.begin (), labels.end ()).size ();
-    if (!pcl::decomp::writeLabels (job.output.string (), labels, error) ||
+    // The .seg file has one line per input face: a polygon split into a fan takes the label
+    // of its first triangle (the PLY and part meshes show the triangles).
+    std::vector<int> input_labels = labels;
+    if (read.fan_split > 0 && read.face_to_polygon.size () == labels.size ())
+    {
+      input_labels.assign (read.polygons, -1);
+      for (std::size_t t = 0; t < labels.size (); ++t)
+        if (input_labels[read.face_to_polygon[t]] < 0)
+          input_labels[read.face_to_polygon[t]] = labels[t];
+    }
+    if (!pcl::decomp::writeLabels (job.output.string (), input_labels, error) ||
         (write_ply && !pcl::mesh_decomp::writeLabeledPly (
                           fs::path (job.output).replace_extension (".ply").string (), *mesh, labels, error)) ||
         (write_parts && !pcl::mesh_decomp::writePartMeshes (

@@ -2,17 +2,18 @@
  * SPDX-License-Identifier: BSD-3-Clause
  *
  * bench_fuzzy_large: pcl::FuzzyCutDecomposition on large meshes, direct and multi-resolution
- * (Katz-Tal section 5). The largest PSB mesh (or a mesh given on the command line) is
+ * (Katz-Tal section 5), and pcl::CriticalPointDecomposition on the same meshes. The largest PSB mesh (or a mesh given on the command line) is
  * refined by edge subdivision in memory to about the requested face counts; for each, every
  * configuration runs in its own child process so that its peak memory is its own. The
  * multi-resolution run is also broken into its stages (decimation, projection, coarse
  * decomposition, input graphs, band refinement), timed one by one.
  *
- *   bench_fuzzy_large [mesh.off] [--faces 51000,500000] [--target 20000]
+ *   bench_fuzzy_large [mesh.off] [--faces 51000,500000] [--target 20000]   (-h: help)
  */
 #include "bench_support.h"
 
 #include <pcl/decomp/label_io.h>
+#include <pcl/decomp/segmentation_metrics.h>
 
 #include <pcl/mesh_decomp/band_refinement.h>
 #include <pcl/mesh_decomp/dual_graph.h>
@@ -22,6 +23,7 @@
 #include <pcl/mesh_decomp/mesh_decimation.h>
 #include <pcl/mesh_decomp/mesh_io.h>
 #include <pcl/mesh_decomp/mesh_topology.h>
+#include <pcl/segmentation/critical_point_decomposition.h>
 #include <pcl/segmentation/fuzzy_cut_decomposition.h>
 
 #include <pcl/console/parse.h>
@@ -53,35 +55,13 @@ report (const char* what, const bench::Timing& t)
 /** Human segmentations of the base mesh, carried to the refined faces. */
 std::vector<std::vector<int>> humans;
 
-double
-randIndexError (const std::vector<int>& a, const std::vector<int>& b)
-{
-  std::map<std::pair<int, int>, double> joint;
-  std::map<int, double> ca, cb;
-  for (std::size_t i = 0; i < a.size (); ++i)
-  {
-    joint[{a[i], b[i]}] += 1;
-    ca[a[i]] += 1;
-    cb[b[i]] += 1;
-  }
-  auto pairs = [] (double x) { return x * (x - 1) / 2; };
-  double sj = 0, sa = 0, sb = 0;
-  for (const auto& j : joint)
-    sj += pairs (j.second);
-  for (const auto& x : ca)
-    sa += pairs (x.second);
-  for (const auto& x : cb)
-    sb += pairs (x.second);
-  return (sa + sb - 2 * sj) / pairs (static_cast<double> (a.size ()));
-}
-
 /** Mean 1-RI (faces counted, not areas) against the human segmentations; -1 without them. */
 double
 humanError (const std::vector<int>& labels)
 {
   double sum = 0.0;
   for (const auto& h : humans)
-    sum += randIndexError (h, labels);
+    sum += pcl::decomp::randIndexError (h, labels);
   return humans.empty () || labels.size () != humans.front ().size () ? -1.0 : sum / humans.size ();
 }
 
@@ -174,6 +154,24 @@ runStages (const std::shared_ptr<const TriangleMesh>& mesh, int target)
   std::printf ("    coarse mesh: %zu faces\n", coarse->numFaces ());
 }
 
+void
+runCritical (const std::shared_ptr<const TriangleMesh>& mesh)
+{
+  std::vector<pcl::PointIndices> parts;
+  pcl::CriticalPointDecomposition d;
+  const auto t = bench::bestOf (1, [&] {
+    d.setInputMesh (mesh);
+    d.segment (parts);
+  });
+  char what[96];
+  std::snprintf (what, sizeof (what), "critical points: %zu parts", parts.size ());
+  report (what, t);
+  const double error = humanError (d.getFaceLabels ());
+  if (error >= 0.0)
+    std::printf ("    %-34s 1-RI %.3f against %zu human segmentations (faces counted)\n", "", error,
+                 humans.size ());
+}
+
 /** Run work in a child process: its peak memory is then its own. */
 void
 isolated (const std::function<void ()>& work)
@@ -196,6 +194,17 @@ isolated (const std::function<void ()>& work)
 int
 main (int argc, char** argv)
 {
+  if (pcl::console::find_switch (argc, argv, "-h") || pcl::console::find_switch (argc, argv, "--help"))
+  {
+    std::printf ("Syntax: %s [MESH] [--faces N1,N2,...] [--target T]\n"
+                 "Refines MESH (default: the largest PSB dev mesh, 284.off) by edge subdivision to about\n"
+                 "each face count (default 51000,500000) and prints wall and CPU time and peak memory of\n"
+                 "pcl::FuzzyCutDecomposition direct and multi-resolution (simplification target T,\n"
+                 "default 20000; the run broken into stages) and of pcl::CriticalPointDecomposition,\n"
+                 "each in its own process; with the PSB human segmentations beside MESH, also 1-RI.\n",
+                 argv[0]);
+    return 0;
+  }
   std::string path = std::string (SHAPE_DECOMP_PSB_DIR) + "/off/284.off";
   const auto files = pcl::console::parse_file_extension_argument (argc, argv, ".off");
   if (!files.empty ())
@@ -250,6 +259,7 @@ main (int argc, char** argv)
     isolated ([&] { runWhole (mesh, target); });
     std::printf ("  stages of the multi-resolution run:\n");
     isolated ([&] { runStages (mesh, target); });
+    isolated ([&] { runCritical (mesh); });
   }
   return 0;
 }

@@ -39,20 +39,25 @@ FuzzyCutDecomposition::setInputMesh (const pcl::PolygonMesh::ConstPtr& mesh)
     return;
   }
   auto converted = std::make_shared<mesh_decomp::TriangleMesh> ();
+  std::vector<pcl::index_t> triangle_to_polygon;
   std::string error;
-  if (!mesh_decomp::fromPolygonMesh (*mesh, *converted, error))
+  if (!mesh_decomp::fromPolygonMesh (*mesh, *converted, error, &triangle_to_polygon))
   {
     PCL_ERROR ("[pcl::FuzzyCutDecomposition::setInputMesh] %s\n", error.c_str ());
     setInputMesh (TriangleMeshConstPtr ());
     return;
   }
   setInputMesh (TriangleMeshConstPtr (converted));
+  triangle_to_polygon_ = std::move (triangle_to_polygon);
+  num_polygons_ = mesh->polygons.size ();
 }
 
 void
 FuzzyCutDecomposition::setInputMesh (const TriangleMeshConstPtr& mesh)
 {
   mesh_ = mesh;
+  triangle_to_polygon_.clear ();
+  num_polygons_ = 0;
   multires_.reset ();
   topology_.reset ();
   geometry_.reset ();
@@ -260,12 +265,14 @@ FuzzyCutDecomposition::segment (std::vector<pcl::PointIndices>& parts)
   // A given k fixes the parts: nothing is merged then.
   if (k_ < 0 && leaf_merge_concavity_ > 0.0)
     mergeWeakLeaves ();
-  for (const auto leaf : hierarchy_.leaves ())
-  {
-    pcl::PointIndices part;
-    part.indices = hierarchy_.node (leaf).faces;
-    parts.push_back (std::move (part));
-  }
+  // Only the regions of splits that stand are reported (a split undone by the concavity test
+  // or merged away leaves a leaf behind).
+  fuzzy_regions_.erase (std::remove_if (fuzzy_regions_.begin (), fuzzy_regions_.end (),
+                                        [this] (const FuzzyRegionRecord& record) {
+                                          return record.node < 0 || hierarchy_.node (record.node).children.empty ();
+                                        }),
+                        fuzzy_regions_.end ());
+  leafParts (parts);
   valid_ = true;
   return true;
 }
@@ -436,6 +443,81 @@ FuzzyCutDecomposition::mergeWeakLeaves ()
   for (std::size_t i = 0; i < leaves.size (); ++i)
     group[i] = labels[hierarchy_.node (leaves[i]).faces.front ()];
   hierarchy_ = mesh_decomp::mergeHierarchyLeaves (hierarchy_, group);
+
+  // The rebuilt tree numbers its nodes anew: each fuzzy region now belongs to the lowest
+  // node holding all its faces (O(region faces x depth)).
+  std::vector<pcl::index_t> leaf_of (mesh_->numFaces (), -1);
+  for (const auto leaf : hierarchy_.leaves ())
+    for (const auto f : hierarchy_.node (leaf).faces)
+      leaf_of[f] = leaf;
+  const auto common = [this] (pcl::index_t a, pcl::index_t b) {
+    while (a != b && a >= 0 && b >= 0)
+    {
+      if (hierarchy_.node (a).depth >= hierarchy_.node (b).depth)
+        a = hierarchy_.node (a).parent;
+      else
+        b = hierarchy_.node (b).parent;
+    }
+    return a == b ? a : pcl::index_t (-1);
+  };
+  for (auto& record : fuzzy_regions_)
+  {
+    pcl::index_t node = record.faces.empty () ? -1 : leaf_of[record.faces.front ()];
+    for (const auto f : record.faces)
+      node = common (node, leaf_of[f]);
+    record.node = node;
+  }
+}
+
+std::vector<int>
+FuzzyCutDecomposition::toInputFaces (const std::vector<int>& triangle_labels) const
+{
+  // Used only on the input mesh: the multi-resolution pass runs its coarse segment () with
+  // the polygon map set aside.
+  if (triangle_to_polygon_.empty () || triangle_labels.size () != triangle_to_polygon_.size ())
+    return triangle_labels;
+  std::vector<int> labels (num_polygons_, -1);
+  for (std::size_t t = 0; t < triangle_labels.size (); ++t)
+    if (labels[triangle_to_polygon_[t]] < 0)
+      labels[triangle_to_polygon_[t]] = triangle_labels[t];
+  // Keep the numbering dense (0 .. parts - 1) and in tree order when a part holds no
+  // polygon's first triangle.
+  std::vector<int> used;
+  for (const int l : labels)
+    if (l >= 0)
+      used.push_back (l);
+  std::sort (used.begin (), used.end ());
+  used.erase (std::unique (used.begin (), used.end ()), used.end ());
+  for (int& l : labels)
+    if (l >= 0)
+      l = static_cast<int> (std::lower_bound (used.begin (), used.end (), l) - used.begin ());
+  return labels;
+}
+
+void
+FuzzyCutDecomposition::leafParts (std::vector<pcl::PointIndices>& parts) const
+{
+  const std::vector<pcl::index_t> leaves = hierarchy_.leaves ();
+  if (triangle_to_polygon_.empty ())
+  {
+    for (const auto leaf : leaves)
+    {
+      pcl::PointIndices part;
+      part.indices = hierarchy_.node (leaf).faces;
+      parts.push_back (std::move (part));
+    }
+    return;
+  }
+  // Leaf labels in tree order, dense: a leaf holding no polygon's first triangle is dropped.
+  const std::vector<int> labels = toInputFaces (hierarchy_.labels (-1));
+  for (std::size_t p = 0; p < labels.size (); ++p)
+  {
+    if (labels[p] < 0)
+      continue;
+    if (static_cast<std::size_t> (labels[p]) >= parts.size ())
+      parts.resize (labels[p] + 1);
+    parts[labels[p]].indices.push_back (static_cast<pcl::index_t> (p));
+  }
 }
 
 std::vector<int>
@@ -443,7 +525,7 @@ FuzzyCutDecomposition::getFaceLabels (int level) const
 {
   if (!valid_)
     return {};
-  return hierarchy_.labels (level);
+  return toInputFaces (hierarchy_.labels (level));
 }
 
 } // namespace pcl

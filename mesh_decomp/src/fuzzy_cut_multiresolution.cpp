@@ -110,7 +110,10 @@ FuzzyCutDecomposition::segmentMultiResolution (std::vector<pcl::PointIndices>& p
   min_patch_faces_ = std::max (1, static_cast<int> (std::lround (
       min_patch_faces_ * static_cast<double> (state.simplified->numFaces ()) / input->numFaces ())));
   std::vector<pcl::PointIndices> coarse_parts;
+  std::vector<pcl::index_t> triangle_to_polygon;
+  std::swap (triangle_to_polygon, triangle_to_polygon_);
   const bool ok = segment (coarse_parts);
+  std::swap (triangle_to_polygon, triangle_to_polygon_);
   simplification_target_ = target;
   min_patch_faces_ = min_patch_faces;
   mesh_ = input;
@@ -249,6 +252,8 @@ FuzzyCutDecomposition::segmentMultiResolution (std::vector<pcl::PointIndices>& p
   std::vector<char> in_region (state.simplified->numFaces (), 0);
   for (const auto& record : coarse_regions)
   {
+    if (record.node < 0 || static_cast<std::size_t> (record.node) >= num_nodes)
+      continue;
     const pcl::index_t o = out_of[record.node];
     if (o < 0 || inner_of[o] != record.node)
       continue;
@@ -266,12 +271,7 @@ FuzzyCutDecomposition::segmentMultiResolution (std::vector<pcl::PointIndices>& p
     fuzzy_regions_.push_back (std::move (mapped));
   }
 
-  for (const auto leaf : hierarchy_.leaves ())
-  {
-    pcl::PointIndices part;
-    part.indices = hierarchy_.node (leaf).faces;
-    parts.push_back (std::move (part));
-  }
+  leafParts (parts);
   valid_ = true;
   return true;
 }

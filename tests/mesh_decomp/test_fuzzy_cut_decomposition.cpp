@@ -16,6 +16,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <map>
@@ -401,6 +402,17 @@ TEST (FuzzyCutDecomposition, HierarchyPartitionsEveryLevel)
   EXPECT_EQ (std::set<int> (level0.begin (), level0.end ()).size (), 1u);
   EXPECT_EQ (d.getFaceLabels (-1), d.getFaceLabels (100));
   EXPECT_FALSE (d.getFuzzyRegions ().empty ());
+  // After leaf merging rebuilt the tree, every fuzzy region still names a split node that
+  // holds all its faces.
+  for (const auto& region : d.getFuzzyRegions ())
+  {
+    ASSERT_GE (region.node, 0);
+    ASSERT_LT (static_cast<std::size_t> (region.node), h.size ());
+    const auto& node = h.node (region.node);
+    EXPECT_FALSE (node.children.empty ());
+    for (const auto f : region.faces)
+      EXPECT_TRUE (std::binary_search (node.faces.begin (), node.faces.end (), f));
+  }
 }
 
 TEST (FuzzyCutDecomposition, ComponentsAreDecomposedSeparately)
@@ -453,6 +465,31 @@ TEST (FuzzyCutDecomposition, PolygonMeshInputAndFixtures)
   // A flat grid has no concave dihedral angle: the spread stop keeps it whole.
   EXPECT_EQ (parts.size (), 1u);
   EXPECT_EQ (d.getFaceLabels ().size (), 288u);
+
+  // A PolygonMesh input is reported per input polygon (quads: test_bad_mesh_input); with
+  // triangles only that is the triangle mesh's result, and the parts list the polygons.
+  TriangleMesh mesh;
+  std::vector<int> truth;
+  if (!loadSample ("humanoid", mesh, truth))
+    GTEST_SKIP () << "samples/humanoid.off not available";
+  pcl::FuzzyCutDecomposition triangles;
+  triangles.setInputMesh (std::make_shared<const TriangleMesh> (mesh));
+  ASSERT_TRUE (triangles.segment (parts));
+  const std::vector<int> triangle_labels = triangles.getFaceLabels ();
+  pcl::PolygonMesh::Ptr all (new pcl::PolygonMesh);
+  pcl::mesh_decomp::toPolygonMesh (mesh, *all);
+  pcl::FuzzyCutDecomposition same;
+  same.setInputMesh (pcl::PolygonMesh::ConstPtr (all));
+  ASSERT_TRUE (same.segment (parts));
+  EXPECT_EQ (same.getFaceLabels (), triangle_labels);
+  std::size_t listed = 0;
+  for (std::size_t p = 0; p < parts.size (); ++p)
+    for (const auto f : parts[p].indices)
+    {
+      EXPECT_EQ (same.getFaceLabels ()[f], static_cast<int> (p));
+      ++listed;
+    }
+  EXPECT_EQ (listed, mesh.numFaces ());
 }
 
 TEST (FuzzyCutDecomposition, DegenerateDuplicateAndNonManifoldFacesAreLabelled)

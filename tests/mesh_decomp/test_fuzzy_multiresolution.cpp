@@ -511,10 +511,11 @@ TEST (FuzzyMultiResolution, BadParametersAndSmallMeshes)
   EXPECT_FALSE (d.getSimplifiedMesh ());
   const Decomposition direct = decompose (mesh, 0);
   EXPECT_EQ (d.getFaceLabels (), direct.labels);
-  // By default only meshes above the threshold are simplified: the table is above the
-  // target but below the threshold.
+  // Only meshes above the threshold are simplified: the table is above the target but
+  // below the threshold.
   pcl::FuzzyCutDecomposition defaults;
   defaults.setSimplificationTarget (1000);
+  defaults.setSimplificationThreshold (10000);
   ASSERT_LT (mesh.numFaces (), static_cast<std::size_t> (defaults.getSimplificationThreshold ()));
   defaults.setInputMesh (std::make_shared<const TriangleMesh> (mesh));
   ASSERT_TRUE (defaults.segment (parts));

@@ -84,6 +84,19 @@ foreach(case ${app_cases})
   endif()
 endforeach()
 
+# Polygons split into fans keep one label each in mesh_decompose's .seg (a cube of six quads).
+file(WRITE ${bad}/cube_quads.off "OFF\n8 6 12\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n0 0 1\n1 0 1\n1 1 1\n0 1 1\n4 0 3 2 1\n4 4 5 6 7\n4 0 1 5 4\n4 1 2 6 5\n4 2 3 7 6\n4 3 0 4 7\n")
+if(TARGET mesh_decompose)
+  foreach(method fuzzy critical)
+    add_test(NAME app_polygon_labels_${method}
+      COMMAND ${CMAKE_COMMAND} -DAPP=$<TARGET_FILE:mesh_decompose> -DMETHOD=${method}
+              -DINPUT=${bad}/cube_quads.off -DPOLYGONS=6
+              -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/app_polygon_labels_${method}
+              -P ${CMAKE_CURRENT_SOURCE_DIR}/robustness/run_polygon_labels_test.cmake)
+    set_tests_properties(app_polygon_labels_${method} PROPERTIES LABELS robustness)
+  endforeach()
+endif()
+
 # Every PSB mesh through all three methods (skips without ../shared/psb); one CTest test per
 # category, label psb.
 add_executable(test_psb_all_methods robustness/test_psb_all_methods.cpp)

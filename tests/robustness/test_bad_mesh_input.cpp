@@ -223,9 +223,8 @@ TEST (BadMeshInput, NonTrianglePolygons)
   }
   auto quad_mesh = std::make_shared<pcl::PolygonMesh> (*poly);
   quad_mesh->polygons = quads;
-  // FuzzyCutDecomposition labels the fan triangles (documented at its setInputMesh): two
-  // per quad here. CriticalPointDecomposition labels the input polygons.
-  expectAllLabelled (fuzzyPolygons (quad_mesh), 2 * quads.size (), "fuzzy quads");
+  // Both methods label the input polygons (each with the label of its first fan triangle).
+  expectAllLabelled (fuzzyPolygons (quad_mesh), quads.size (), "fuzzy quads");
   expectAllLabelled (criticalPolygons (quad_mesh), quads.size (), "critical quads");
 
   // Polygons with fewer than three corners cannot be faces: an error, not a silent drop.

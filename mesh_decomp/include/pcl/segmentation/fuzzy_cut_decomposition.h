@@ -84,7 +84,10 @@ public:
   FuzzyCutDecomposition ();
   ~FuzzyCutDecomposition ();
 
-  /** \brief The mesh to decompose (converted to a triangle mesh; polygons become fans). */
+  /** \brief The mesh to decompose (converted to a triangle mesh; polygons with more than
+    * three corners become fans). segment () and getFaceLabels () then report input polygons,
+    * each with the label of its first triangle, as pcl::CriticalPointDecomposition does; the
+    * hierarchy, the fuzzy regions and getInputMesh () refer to the triangulated mesh. */
   void setInputMesh (const pcl::PolygonMesh::ConstPtr& mesh);
   /** \brief The mesh to decompose, used as is (not copied). */
   void setInputMesh (const TriangleMeshConstPtr& mesh);
@@ -211,16 +214,16 @@ public:
     * and the cuts are recomputed on the input inside a band around the carried boundaries.
     * Every result (labels, hierarchy faces, representatives, fuzzy regions) is then on the
     * input mesh; the face-count parameters (setMinPatchFaces) still count input faces.
-    * 0 disables; >= 100 otherwise. Default 20000: at 500k faces this takes a third of the
-    * direct CPU time and 60 % of its memory (bench_fuzzy_large). */
+    * 0 disables; >= 100 otherwise. Default 15000, by measurement on the PSB dev split (1-RI
+    * with automatic k; direct 0.180): targets 5000 / 7500 / 10000 / 15000 / 20000 / 30000
+    * give 0.192 / 0.183 / 0.170 / 0.171 / 0.173 / 0.180, for 0-20 % more CPU in all. At 500k
+    * faces a target of 20000 takes a third of the direct CPU time and 60 % of its memory
+    * (bench_fuzzy_large). */
   void setSimplificationTarget (int faces) { simplification_target_ = faces; }
   int getSimplificationTarget () const { return simplification_target_; }
 
   /** \brief Meshes with at most this many faces are decomposed directly whatever the
-    * target, >= 0. Default 100000, by measurement: on the PSB dev split (all below 100k
-    * faces) a target of 20000 applied to the 31 of 76 meshes above it gives the same 1-RI
-    * (0.224 against 0.225) for 11-27 % more CPU, since decimation and projection cost as
-    * much as they save on meshes of that size. */
+    * target, >= 0. Default 0 (the target alone decides). */
   void setSimplificationThreshold (int faces) { simplification_threshold_ = faces; }
   int getSimplificationThreshold () const { return simplification_threshold_; }
 
@@ -237,14 +240,14 @@ public:
     * \return false (with PCL_ERROR and no parts) on bad input */
   bool segment (std::vector<pcl::PointIndices>& parts);
 
-  /** \brief One label per input face at a level of the tree (0: components; level < 0: the
-    * leaves), empty before a successful segment (). */
+  /** \brief One label per input face (polygon) at a level of the tree (0: components;
+    * level < 0: the leaves), empty before a successful segment (). */
   std::vector<int> getFaceLabels (int level = -1) const;
 
   /** \brief The tree of the last run. */
   const pcl::mesh_decomp::DecompositionHierarchy& getHierarchy () const { return hierarchy_; }
 
-  /** \brief The fuzzy regions of the last run, one record per split and patch pair. */
+  /** \brief The fuzzy regions of the last run, one record per split that stands and patch pair. */
   const std::vector<FuzzyRegionRecord>& getFuzzyRegions () const { return fuzzy_regions_; }
 
   /** \brief Number of Dijkstra runs of the last segment () (for cost reports). */
@@ -260,8 +263,15 @@ private:
                   std::vector<std::vector<pcl::index_t>>& children,
                   std::vector<pcl::index_t>& child_reps, double& avg_distance, double& gap);
   void mergeWeakLeaves ();
+  /** \brief The leaves as parts of input faces (polygons when the input was a PolygonMesh). */
+  void leafParts (std::vector<pcl::PointIndices>& parts) const;
+  /** \brief Triangle labels to input-polygon labels (a copy without a polygon input). */
+  std::vector<int> toInputFaces (const std::vector<int>& triangle_labels) const;
 
   TriangleMeshConstPtr mesh_;
+  // Input polygon of each triangle, empty unless the input was a pcl::PolygonMesh.
+  std::vector<pcl::index_t> triangle_to_polygon_;
+  std::size_t num_polygons_ = 0;
   std::unique_ptr<pcl::mesh_decomp::MeshTopology> topology_;
   std::unique_ptr<pcl::mesh_decomp::FaceGeometry> geometry_;
   std::unique_ptr<pcl::mesh_decomp::DualGraph> dual_;
@@ -290,8 +300,8 @@ private:
   double min_patch_area_ = 0.01;
   int min_patch_faces_ = 40;
 
-  int simplification_target_ = 20000;
-  int simplification_threshold_ = 100000;
+  int simplification_target_ = 15000;
+  int simplification_threshold_ = 0;
   double refinement_band_ = 2.0;
   // Simplified mesh, projection and its graphs, kept across runs (fuzzy_cut_multiresolution.cpp).
   std::shared_ptr<MultiResolutionState> multires_;
