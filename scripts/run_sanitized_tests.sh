@@ -8,10 +8,13 @@ cd "$(dirname "$0")/.."
 build=${ASAN_BUILD_DIR:-build-asan}
 if [[ ! -f $build/CMakeCache.txt ]]; then
   # -O1 keeps the instrumented build and run fast enough for CI; the frame pointer gives
-  # readable stacks.
+  # readable stacks. Under GCC's ASan, Eigen stops trusting malloc's 16-byte alignment and
+  # offsets its blocks, which the uninstrumented libpcl then frees with plain free () (a bad
+  # free on every PointCloud crossing the library boundary): EIGEN_MALLOC_ALREADY_ALIGNED
+  # keeps our allocations like PCL's.
   cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSHAPE_DECOMP_BUILD_VIEWERS=OFF \
     "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG" \
-    "-DCMAKE_CXX_FLAGS=-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer" \
+    "-DCMAKE_CXX_FLAGS=-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -DEIGEN_MALLOC_ALREADY_ALIGNED=1" \
     "-DCMAKE_EXE_LINKER_FLAGS=-fsanitize=address,undefined" \
     "-DCMAKE_SHARED_LINKER_FLAGS=-fsanitize=address,undefined" >/dev/null
 fi
@@ -23,4 +26,7 @@ exclude=gui
 [[ ${SANITIZE_PSB:-1} != 0 ]] || exclude="gui|psb"
 # downstream_find_package builds a plain (uninstrumented) project against the installed
 # libraries, which cannot link against sanitized ones; the normal run covers it.
-(cd "$build" && ctest --output-on-failure -j2 --timeout 1800 -LE "$exclude" -E '^downstream_find_package$')
+# Samples.GeneratorReproducesTheCommittedFiles compares regenerated samples byte for byte
+# with the committed ones, made by the Release build; -O1 rounds differently.
+(cd "$build" && ctest --output-on-failure -j2 --timeout 1800 -LE "$exclude" \
+   -E '^(downstream_find_package|Samples.GeneratorReproducesTheCommittedFiles)$')
