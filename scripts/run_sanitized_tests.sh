@@ -27,6 +27,7 @@ exclude=gui
 # downstream_find_package builds a plain (uninstrumented) project against the installed
 # libraries, which cannot link against sanitized ones; the normal run covers it.
 # Samples.GeneratorReproducesTheCommittedFiles compares regenerated samples byte for byte
-# with the committed ones, made by the Release build; -O1 rounds differently.
+# with the committed ones (made by the Release build); the instrumented -O1 build differs
+# in the last digits, so the Release run alone checks it.
 (cd "$build" && ctest --output-on-failure -j2 --timeout 1800 -LE "$exclude" \
    -E '^(downstream_find_package|Samples.GeneratorReproducesTheCommittedFiles)$')
