@@ -2,6 +2,7 @@
  * SPDX-License-Identifier: BSD-3-Clause
  */
 #include "mesh_fixtures.h"
+#include "sample_loading.h"
 
 #include <pcl/decomp/label_io.h>
 #include <pcl/decomp/union_find.h>
@@ -23,33 +24,11 @@
 #include <set>
 
 using pcl::mesh_decomp::TriangleMesh;
+using test_meshes::loadSample;
+using test_meshes::randIndex;
 
 namespace
 {
-// Rand Index between two labelings via the contingency table.
-double
-randIndex (const std::vector<int>& a, const std::vector<int>& b)
-{
-  std::map<std::pair<int, int>, double> joint;
-  std::map<int, double> ca, cb;
-  for (std::size_t i = 0; i < a.size (); ++i)
-  {
-    joint[{a[i], b[i]}] += 1;
-    ca[a[i]] += 1;
-    cb[b[i]] += 1;
-  }
-  auto pairs = [] (double x) { return x * (x - 1) / 2; };
-  double sj = 0, sa = 0, sb = 0;
-  for (const auto& j : joint)
-    sj += pairs (j.second);
-  for (const auto& x : ca)
-    sa += pairs (x.second);
-  for (const auto& x : cb)
-    sb += pairs (x.second);
-  const double total = pairs (static_cast<double> (a.size ()));
-  return 1.0 - (sa + sb - 2 * sj) / total;
-}
-
 // For each ground-truth part, the predicted label holding most of its faces.
 std::map<int, int>
 majorityLabels (const std::vector<int>& truth, const std::vector<int>& predicted)
@@ -70,15 +49,6 @@ majorityLabels (const std::vector<int>& truth, const std::vector<int>& predicted
     out[t] = best;
   }
   return out;
-}
-
-bool
-loadSample (const std::string& name, TriangleMesh& mesh, std::vector<int>& truth)
-{
-  const std::string dir = SHAPE_DECOMP_SAMPLES_DIR;
-  std::string error;
-  return pcl::mesh_decomp::loadMesh (dir + "/" + name + ".off", mesh, error) &&
-         pcl::decomp::readLabels (dir + "/" + name + ".seg", truth, error) && truth.size () == mesh.numFaces ();
 }
 
 std::vector<int>

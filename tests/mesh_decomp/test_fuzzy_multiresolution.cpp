@@ -5,6 +5,7 @@
  * label projection, band refinement, and the whole scheme against the direct decomposition.
  */
 #include "mesh_fixtures.h"
+#include "sample_loading.h"
 
 #include <pcl/decomp/dijkstra.h>
 #include <pcl/decomp/label_io.h>
@@ -27,40 +28,11 @@
 #include <set>
 
 using pcl::mesh_decomp::TriangleMesh;
+using test_meshes::loadSample;
+using test_meshes::randIndex;
 
 namespace
 {
-double
-randIndex (const std::vector<int>& a, const std::vector<int>& b)
-{
-  std::map<std::pair<int, int>, double> joint;
-  std::map<int, double> ca, cb;
-  for (std::size_t i = 0; i < a.size (); ++i)
-  {
-    joint[{a[i], b[i]}] += 1;
-    ca[a[i]] += 1;
-    cb[b[i]] += 1;
-  }
-  auto pairs = [] (double x) { return x * (x - 1) / 2; };
-  double sj = 0, sa = 0, sb = 0;
-  for (const auto& j : joint)
-    sj += pairs (j.second);
-  for (const auto& x : ca)
-    sa += pairs (x.second);
-  for (const auto& x : cb)
-    sb += pairs (x.second);
-  return 1.0 - (sa + sb - 2 * sj) / pairs (static_cast<double> (a.size ()));
-}
-
-bool
-loadSample (const std::string& name, TriangleMesh& mesh, std::vector<int>& truth)
-{
-  const std::string dir = SHAPE_DECOMP_SAMPLES_DIR;
-  std::string error;
-  return pcl::mesh_decomp::loadMesh (dir + "/" + name + ".off", mesh, error) &&
-         pcl::decomp::readLabels (dir + "/" + name + ".seg", truth, error) && truth.size () == mesh.numFaces ();
-}
-
 // The sample refined by edge subdivision to about four times its faces; labels follow.
 void
 subdivide (const TriangleMesh& mesh, const std::vector<int>& truth, TriangleMesh& fine,

@@ -1,6 +1,8 @@
 /*
  * SPDX-License-Identifier: BSD-3-Clause
  */
+#include "sample_loading.h"
+
 #include <pcl/decomp/label_io.h>
 #include <pcl/mesh_decomp/dual_graph.h>
 #include <pcl/mesh_decomp/dual_graph_distance.h>
@@ -17,6 +19,7 @@
 #include <set>
 
 using pcl::mesh_decomp::TriangleMesh;
+using test_meshes::loadSample;
 
 namespace
 {
@@ -78,14 +81,6 @@ distinct (const std::vector<int>& labels)
   return std::set<int> (labels.begin (), labels.end ()).size ();
 }
 
-bool
-loadSample (const std::string& name, TriangleMesh& mesh, std::vector<int>& truth)
-{
-  const std::string dir = SHAPE_DECOMP_SAMPLES_DIR;
-  std::string error;
-  return pcl::mesh_decomp::loadMesh (dir + "/" + name + ".off", mesh, error) &&
-         pcl::decomp::readLabels (dir + "/" + name + ".seg", truth, error) && truth.size () == mesh.numFaces ();
-}
 } // namespace
 
 TEST (LeafMerging, CylinderHalvesWithoutACreaseAreJoined)
