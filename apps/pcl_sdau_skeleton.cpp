@@ -44,6 +44,10 @@ printHelp (const char* program)
   print_info ("  --labels FILE        one label per point (default: the `label` field)\n");
   print_info ("  -k N                 kNN graph neighbours (default %d)\n", d.getNumberOfNeighbours ());
   print_info ("  --sources N          centrality sources, 0 = exact (default %d)\n", d.getCentralitySources ());
+  print_info ("  --coarse_nodes N     centrality on a coarse graph of N cells above N points,\n"
+              "                       0 = never (default %zu)\n", d.getCentralityMaxNodes ());
+  print_info ("  --force_points N     repulsive force from at most N points, 0 = all (default %zu)\n",
+              d.getForceMaxPoints ());
   print_info ("  --step F             contraction step e = F * s (default %.2f)\n", d.getStepFactor ());
   print_info ("  --push F             initial inward push = F * s (default %.2f)\n", d.getPushFactor ());
   print_info ("  --force_k N          neighbours in the repulsive force (default %d)\n", d.getForceNeighbours ());
@@ -88,6 +92,17 @@ main (int argc, char** argv)
   int force_k = x.getForceNeighbours (), min_run = x.getMinLabelRun (), span = x.getMinLoopSpan ();
   double step = x.getStepFactor (), push = x.getPushFactor (), bin = x.getLoopBinFactor ();
   double angle = x.getSmoothingAngle () * 180.0 / M_PI;
+  int coarse_nodes = static_cast<int> (x.getCentralityMaxNodes ());
+  int force_points = static_cast<int> (x.getForceMaxPoints ());
+  pcl::console::parse_argument (argc, argv, "--coarse_nodes", coarse_nodes);
+  pcl::console::parse_argument (argc, argv, "--force_points", force_points);
+  if (coarse_nodes < 0 || force_points < 0)
+  {
+    print_error ("Error: --coarse_nodes and --force_points must be >= 0\n");
+    return 1;
+  }
+  x.setCentralityMaxNodes (static_cast<std::size_t> (coarse_nodes));
+  x.setForceMaxPoints (static_cast<std::size_t> (force_points));
   pcl::console::parse_argument (argc, argv, "-k", k);
   pcl::console::parse_argument (argc, argv, "--sources", sources);
   pcl::console::parse_argument (argc, argv, "--step", step);
