@@ -5,15 +5,16 @@
  * one-segment baseline, run on the same clouds as our methods for the benchmark. The output
  * keeps the input points in order, with a `label` field.
  */
+#include "cloud_file.h"
 #include "cloud_peers.h"
 
 #include <pcl/decomp/label_io.h>
-#include <pcl/decomp/pcd_check.h>
 
 #include <pcl/common/point_tests.h>
 #include <pcl/console/parse.h>
 #include <pcl/console/print.h>
 #include <pcl/console/time.h>
+#include <pcl/conversions.h>
 #include <pcl/io/pcd_io.h>
 #include <pcl/io/ply_io.h>
 
@@ -86,21 +87,15 @@ printHelp (const char* program)
 bool
 loadCloud (const std::string& path, pcl::PointCloud<pcl::PointXYZ>& cloud)
 {
-  const std::string ext = path.size () >= 4 ? path.substr (path.size () - 4) : "";
-  int rc = -1;
-  if (ext == ".ply" || ext == ".PLY")
-    rc = pcl::io::loadPLYFile (path, cloud);
-  else
+  pcl::PCLPointCloud2 blob;
+  std::string error;
+  if (!readCloudFile (path, blob, error))
   {
-    std::string error; // PCL's PCD reader crashes on some broken files: check first
-    if (!pcl::decomp::checkPcdFile (path, error))
-    {
-      pcl::console::print_error ("Error: %s\n", error.c_str ());
-      return false;
-    }
-    rc = pcl::io::loadPCDFile (path, cloud);
+    pcl::console::print_error ("Error: %s\n", error.c_str ());
+    return false;
   }
-  return rc >= 0;
+  pcl::fromPCLPointCloud2 (blob, cloud);
+  return true;
 }
 
 } // namespace

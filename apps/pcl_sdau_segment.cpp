@@ -4,10 +4,10 @@
  * pcl_sdau_segment: decompose a point cloud into parts with pcl::SDAUSegmentation. The output
  * keeps the input's points and fields, in input order, with a `label` field added.
  */
+#include "cloud_file.h"
 #include "sdau_segment_skeleton.h" // --skeleton (issue 8)
 
 #include <pcl/decomp/part_colors.h>
-#include <pcl/decomp/pcd_check.h>
 #include <pcl/segmentation/sdau_segmentation.h>
 
 #include <pcl/common/io.h>
@@ -189,21 +189,10 @@ main (int argc, char** argv)
   pcl::console::TicToc tt;
   tt.tic ();
   pcl::PCLPointCloud2 blob;
-  const bool is_ply = input.size () > 4 && input.substr (input.size () - 4) == ".ply";
-  std::string pcd_error; // PCL's PCD reader crashes on some broken files: check first
-  if (!is_ply && !pcl::decomp::checkPcdFile (input, pcd_error))
+  std::string read_error;
+  if (!readCloudFile (input, blob, read_error))
   {
-    print_error ("Error: cannot read %s\n", pcd_error.c_str ());
-    return 1;
-  }
-  if ((is_ply ? pcl::io::loadPLYFile (input, blob) : pcl::io::loadPCDFile (input, blob)) < 0)
-  {
-    print_error ("Error: cannot read %s\n", input.c_str ());
-    return 1;
-  }
-  if (!hasField (blob, "x") || !hasField (blob, "y") || !hasField (blob, "z"))
-  {
-    print_error ("Error: %s has no x, y and z fields\n", input.c_str ());
+    print_error ("Error: %s\n", read_error.c_str ());
     return 1;
   }
   pcl::PointCloud<pcl::PointXYZ>::Ptr cloud (new pcl::PointCloud<pcl::PointXYZ>);

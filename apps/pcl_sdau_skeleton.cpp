@@ -5,10 +5,10 @@
  * (pcl::SDAUSkeletonExtraction). The labels come from the cloud's `label` field or from a
  * label file with one integer per point.
  */
+#include "cloud_file.h"
 #include "skeleton_outputs.h"
 
 #include <pcl/decomp/label_io.h>
-#include <pcl/decomp/pcd_check.h>
 #include <pcl/segmentation/sdau_skeleton.h>
 
 #include <pcl/common/point_tests.h>
@@ -126,22 +126,10 @@ main (int argc, char** argv)
   pcl::console::TicToc tt;
   tt.tic ();
   pcl::PCLPointCloud2 blob;
-  const bool is_ply = input.size () > 4 && input.substr (input.size () - 4) == ".ply";
-  std::string pcd_error; // PCL's PCD reader crashes on some broken files: check first
-  if (!is_ply && !pcl::decomp::checkPcdFile (input, pcd_error))
+  std::string read_error;
+  if (!readCloudFile (input, blob, read_error))
   {
-    print_error ("Error: cannot read %s\n", pcd_error.c_str ());
-    return 1;
-  }
-  if ((is_ply ? pcl::io::loadPLYFile (input, blob) : pcl::io::loadPCDFile (input, blob)) < 0)
-  {
-    print_error ("Error: cannot read %s\n", input.c_str ());
-    return 1;
-  }
-  if (pcl::getFieldIndex (blob, "x") < 0 || pcl::getFieldIndex (blob, "y") < 0 ||
-      pcl::getFieldIndex (blob, "z") < 0)
-  {
-    print_error ("Error: %s has no x, y and z fields\n", input.c_str ());
+    print_error ("Error: %s\n", read_error.c_str ());
     return 1;
   }
   pcl::PointCloud<pcl::PointXYZ>::Ptr cloud (new pcl::PointCloud<pcl::PointXYZ>);

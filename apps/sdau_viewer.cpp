@@ -4,6 +4,7 @@
  * sdau_viewer: a point cloud coloured by its SDAU parts, with the method's contour points,
  * hull points, markers, skeleton stages and semantic graph one key away.
  */
+#include "cloud_file.h"
 #include "viewer_support.h"
 
 #include <pcl/segmentation/sdau_segmentation.h>
@@ -11,6 +12,7 @@
 
 #include <pcl/console/parse.h>
 #include <pcl/console/print.h>
+#include <pcl/conversions.h>
 #include <pcl/io/pcd_io.h>
 #include <pcl/io/ply_io.h>
 #include <pcl/common/common.h>
@@ -267,12 +269,15 @@ private:
 bool
 loadCloud (const std::string& path, Cloud& cloud)
 {
-  const std::string ext = pcl::mesh_decomp::lowerExtension (path);
-  if (ext == ".pcd")
-    return pcl::io::loadPCDFile (path, cloud) == 0;
-  if (ext == ".ply")
-    return pcl::io::loadPLYFile (path, cloud) == 0;
-  return false;
+  pcl::PCLPointCloud2 blob;
+  std::string error;
+  if (!readCloudFile (path, blob, error))
+  {
+    print_error ("Error: %s\n", error.c_str ());
+    return false;
+  }
+  pcl::fromPCLPointCloud2 (blob, cloud);
+  return true;
 }
 } // namespace
 

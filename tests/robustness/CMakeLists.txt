@@ -66,6 +66,8 @@ set(app_cases
   "seg_eval_short|mesh_seg_eval|${bad}/eval_off,${bad}/eval_seg,${bad}/eval_pred|1.seg"
   "peer_empty|cloud_peer_segment|--method,one,${bad}/empty.pcd,-o,out.pcd|empty.pcd: empty file"
   "peer_garbage|cloud_peer_segment|--method,one,${bad}/garbage.pcd,-o,out.pcd|not a PCD header keyword"
+  "viewer_empty|sdau_viewer|${bad}/empty.pcd,--screenshot,out.png|empty.pcd: empty file"
+  "viewer_garbage|sdau_viewer|${bad}/garbage.pcd,--screenshot,out.png|not a PCD header keyword"
   "seg_eval_missing|mesh_seg_eval|${bad}/nonexistent,${bad}/eval_seg,${bad}/eval_pred|nonexistent"
 )
 foreach(case ${app_cases})
