@@ -4,6 +4,7 @@
 #include <pcl/segmentation/sdau/sdau_pipeline.h>
 
 #include <pcl/segmentation/sdau/contour_points.h>
+#include <pcl/segmentation/sdau/crease_folds.h>
 #include <pcl/segmentation/sdau/critical_markers.h>
 #include <pcl/segmentation/sdau/geodesic_extremities.h>
 #include <pcl/segmentation/sdau/knn_graph.h>
@@ -271,6 +272,17 @@ runPipeline (const pcl::PointCloud<pcl::PointXYZ>& points,
   if (par.noise_factor > 0.0 && !res.variation.empty ())
     threshold = std::max (threshold, par.noise_factor * 0.5 * std::sqrt (static_cast<float> (res.noise_level)));
   res.concavity_threshold = threshold;
+  // Sharp concave folds close the holes that arcs across a crease's wedge leave in the
+  // concave band: they count as the deepest concave points. Heavy noise (the gate of the
+  // wide fits) folds normals everywhere, so the rule is off there.
+  if (par.fold_angle > 0.0 && !(res.noise_level > 0.05))
+  {
+    const std::vector<char> fold = findConcaveFolds (points, res.normals, res.graph, par.fold_angle);
+    const auto deepest = static_cast<float> (-10.0 * threshold / s);
+    for (std::size_t i = 0; i < n; ++i)
+      if (fold[i] && !(k2[i] <= deepest))
+        k2[i] = deepest;
+  }
   std::vector<char> concave;
   const std::vector<char> stop =
       minimaRuleBoundary (k2, res.variation, s, threshold, par.variation_threshold, concave);

@@ -14,6 +14,8 @@
 #include <cstring>
 #include <filesystem>
 #include <limits>
+#include <map>
+#include <string>
 
 namespace
 {
@@ -46,21 +48,40 @@ bigParts (const std::vector<int>& labels)
   return count;
 }
 
+// Points per (found part, true part): which parts were split or fused, for failure messages.
+std::string
+confusion (const std::vector<int>& found, const std::vector<int>& truth)
+{
+  std::map<int, std::map<int, std::size_t>> table;
+  for (std::size_t i = 0; i < found.size () && i < truth.size (); ++i)
+    ++table[found[i]][truth[i]];
+  std::string text;
+  for (const auto& row : table)
+  {
+    text += "\n  part " + std::to_string (row.first) + ":";
+    for (const auto& cell : row.second)
+      text += " true " + std::to_string (cell.first) + " x " + std::to_string (cell.second);
+  }
+  return text;
+}
+
 void
 expectParts (const sdau_test::LabelledCloud& shape, std::size_t expected, const char* name)
 {
   const Result r = segment (shape.cloud);
   ASSERT_EQ (r.labels.size (), shape.cloud->size ()) << name;
-  EXPECT_EQ (r.parts, expected) << name;
+  const std::string table = confusion (r.labels, shape.labels);
+  EXPECT_EQ (r.parts, expected) << name << table;
   EXPECT_EQ (bigParts (r.labels), expected) << name;
-  EXPECT_LT (sdau_test::randIndexError (r.labels, shape.labels), 0.05) << name;
+  EXPECT_LT (sdau_test::randIndexError (r.labels, shape.labels), 0.05) << name << table;
 }
 } // namespace
 
-// Known failures with the PSB-tuned defaults (see the report of issue 7): on these
-// hand-built shapes the table comes out in 6 parts (1-RI 0.27) and the humanoid in 5; the
-// generated samples of the same shapes (GeneratedSamples below) pass.
-TEST (SDAUSegmentation, DISABLED_TableHasFiveParts)
+// The hand-built unions have sharp creases; the table top is a thin plate with sharp convex
+// rims. Before the fold rule (setFoldAngle) the head leaked into the torso through arcs
+// across the neck's wedge (5 parts), and with a merge threshold of 0.5 the table top stayed
+// in two halves along its rim (6 parts, 1-RI 0.27).
+TEST (SDAUSegmentation, TableHasFiveParts)
 {
   expectParts (sdau_test::sampleUnion (sdau_test::tableParts (), 8000), 5, "table");
 }
@@ -70,21 +91,44 @@ TEST (SDAUSegmentation, StarHasFiveParts)
   expectParts (sdau_test::sampleUnion (sdau_test::starParts (), 8000), 5, "star");
 }
 
-TEST (SDAUSegmentation, DISABLED_HumanoidHasSixParts)
+TEST (SDAUSegmentation, HumanoidHasSixParts)
 {
   expectParts (sdau_test::sampleUnion (sdau_test::humanoidParts (), 8000), 6, "humanoid");
 }
 
-TEST (SDAUSegmentation, DISABLED_NoiseKeepsTheParts)
+TEST (SDAUSegmentation, WithoutFoldsTheHeadLeaks)
 {
-  // The paper's robustness claim: 0.1 % and 1 % of the bounding-box diagonal.
-  for (const double noise : {0.001, 0.01})
-  {
-    expectParts (sdau_test::sampleUnion (sdau_test::tableParts (), 8000, 2, noise), 5, "table");
-    expectParts (sdau_test::sampleUnion (sdau_test::starParts (), 8000, 2, noise), 5, "star");
-    expectParts (sdau_test::sampleUnion (sdau_test::humanoidParts (), 8000, 2, noise), 6,
-                 "humanoid");
-  }
+  // The fold rule is what keeps the head: switched off, the head's region runs down the torso.
+  const auto shape = sdau_test::sampleUnion (sdau_test::humanoidParts (), 8000);
+  pcl::SDAUSegmentation<pcl::PointXYZ> sdau;
+  sdau.setInputCloud (shape.cloud);
+  sdau.setFoldAngle (0.0);
+  std::vector<pcl::PointIndices> parts;
+  sdau.segment (parts);
+  EXPECT_LT (parts.size (), 6u);
+  EXPECT_GT (sdau_test::randIndexError (sdau.getPointLabels (), shape.labels), 0.05);
+}
+
+void
+expectPartsWithNoise (double noise)
+{
+  expectParts (sdau_test::sampleUnion (sdau_test::tableParts (), 8000, 2, noise), 5, "table");
+  expectParts (sdau_test::sampleUnion (sdau_test::starParts (), 8000, 2, noise), 5, "star");
+  expectParts (sdau_test::sampleUnion (sdau_test::humanoidParts (), 8000, 2, noise), 6,
+               "humanoid");
+}
+
+TEST (SDAUSegmentation, LightNoiseKeepsTheParts)
+{
+  // The paper's robustness claim at 0.1 % of the bounding-box diagonal.
+  expectPartsWithNoise (0.001);
+}
+
+// Known failure at 1 % (sigma about one spacing): table 5 parts but 1-RI 0.100 (the legs'
+// tops go to the top), star 7 parts (arms cut across), humanoid 6 parts but 1-RI 0.174.
+TEST (SDAUSegmentation, DISABLED_HeavyNoiseKeepsTheParts)
+{
+  expectPartsWithNoise (0.01);
 }
 
 namespace

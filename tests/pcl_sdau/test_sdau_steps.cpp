@@ -4,6 +4,7 @@
 #include "cloud_fixtures.h"
 
 #include <pcl/segmentation/sdau/contour_points.h>
+#include <pcl/segmentation/sdau/crease_folds.h>
 #include <pcl/segmentation/sdau/critical_markers.h>
 #include <pcl/segmentation/sdau/geodesic_extremities.h>
 #include <pcl/segmentation/sdau/knn_graph.h>
@@ -16,6 +17,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+#include <limits>
 #include <set>
 
 using namespace pcl::sdau;
@@ -205,4 +209,90 @@ TEST (SDAUSteps, GrowingStopsAtConcavePointsAndRestarts)
   EXPECT_EQ (mergeNonConcaveRegions (graph, std::vector<char> (10, 0), 0.5, 1, merged), 1);
   std::vector<int> small = {0, 0, 0, 0, 0, 0, 0, 0, 1, 1};
   EXPECT_EQ (mergeSmallRegions (graph, 3, small), 1);
+}
+
+namespace
+{
+// Two sheets z = slope * |x| (a valley, normals up: a concave crease along x = 0) or
+// z = -slope * |x| (a ridge, convex), each sheet with its exact upward normal.
+void
+foldedSheets (double slope, pcl::PointCloud<pcl::PointXYZ>::Ptr& cloud,
+              pcl::PointCloud<pcl::Normal>& normals)
+{
+  cloud.reset (new pcl::PointCloud<pcl::PointXYZ>);
+  normals.clear ();
+  for (int i = -20; i <= 20; ++i)
+    for (int j = -10; j <= 10; ++j)
+    {
+      const double x = 0.05 * i + 0.025, y = 0.05 * j; // no point on the crease itself
+      cloud->push_back (pcl::PointXYZ (float (x), float (y), float (slope * std::abs (x))));
+      Eigen::Vector3f n (float (x < 0.0 ? slope : -slope), 0.0f, 1.0f);
+      n.normalize ();
+      normals.push_back (pcl::Normal (n.x (), n.y (), n.z ()));
+    }
+}
+} // namespace
+
+TEST (SDAUSteps, ConcaveFoldsLieOnTheValleyCrease)
+{
+  pcl::PointCloud<pcl::PointXYZ>::Ptr cloud;
+  pcl::PointCloud<pcl::Normal> normals;
+  const double slope = std::tan (35.0 * M_PI / 180.0); // the normals turn by 70 degrees
+  foldedSheets (slope, cloud, normals);
+  const Knn k = knn (cloud, 8);
+  const auto graph = buildKnnGraph (k.nn, k.d2, 0.2);
+  const std::vector<char> fold = findConcaveFolds (*cloud, normals, graph, 40.0);
+  ASSERT_EQ (fold.size (), cloud->size ());
+  std::size_t on_crease = 0, marked_on_crease = 0;
+  for (std::size_t i = 0; i < cloud->size (); ++i)
+  {
+    const double x = std::abs ((*cloud)[i].x);
+    if (x > 0.15)
+      EXPECT_FALSE (fold[i]) << "far from the crease: " << (*cloud)[i];
+    if (x < 0.03)
+    {
+      ++on_crease;
+      marked_on_crease += fold[i] != 0;
+    }
+  }
+  EXPECT_EQ (marked_on_crease, on_crease);
+  // A turn below the angle marks nothing.
+  const std::vector<char> gentle = findConcaveFolds (*cloud, normals, graph, 80.0);
+  EXPECT_EQ (std::count (gentle.begin (), gentle.end (), 1), 0);
+}
+
+TEST (SDAUSteps, RidgesPlatesAndUnknownNormalsHaveNoConcaveFolds)
+{
+  pcl::PointCloud<pcl::PointXYZ>::Ptr cloud;
+  pcl::PointCloud<pcl::Normal> normals;
+  // Convex ridge: the same turn of the normals, but each end below the other's tangent plane.
+  foldedSheets (-std::tan (35.0 * M_PI / 180.0), cloud, normals);
+  Knn k = knn (cloud, 8);
+  auto graph = buildKnnGraph (k.nn, k.d2, 0.2);
+  std::vector<char> fold = findConcaveFolds (*cloud, normals, graph, 40.0);
+  EXPECT_EQ (std::count (fold.begin (), fold.end (), 1), 0);
+
+  // A thin plate: two parallel sheets 0.03 apart with opposite outward normals.
+  cloud.reset (new pcl::PointCloud<pcl::PointXYZ>);
+  normals.clear ();
+  for (int side = 0; side < 2; ++side)
+    for (int i = 0; i < 20; ++i)
+      for (int j = 0; j < 20; ++j)
+      {
+        cloud->push_back (pcl::PointXYZ (0.05f * i, 0.05f * j, side ? 0.03f : 0.0f));
+        normals.push_back (pcl::Normal (0.0f, 0.0f, side ? 1.0f : -1.0f));
+      }
+  k = knn (cloud, 8);
+  graph = buildKnnGraph (k.nn, k.d2, 0.2);
+  fold = findConcaveFolds (*cloud, normals, graph, 40.0);
+  EXPECT_EQ (std::count (fold.begin (), fold.end (), 1), 0);
+
+  // Unknown (NaN) normals and a size mismatch mark nothing.
+  for (auto& n : normals)
+    n.normal_x = n.normal_y = n.normal_z = std::numeric_limits<float>::quiet_NaN ();
+  fold = findConcaveFolds (*cloud, normals, graph, 40.0);
+  EXPECT_EQ (std::count (fold.begin (), fold.end (), 1), 0);
+  fold = findConcaveFolds (*cloud, pcl::PointCloud<pcl::Normal> (), graph, 40.0);
+  EXPECT_EQ (fold.size (), cloud->size ());
+  EXPECT_EQ (std::count (fold.begin (), fold.end (), 1), 0);
 }

@@ -39,6 +39,9 @@ namespace pcl
   *    projection hides protrusions that point towards the viewer;
   *  - all seeds grow at once with one priority queue, O((n + m) log n), instead of the
   *    paper's seed-by-seed O(n^2 log n);
+  *  - sharp concave folds of the normals count as concave points (setFoldAngle,
+  *    sdau/crease_folds.h): arcs across a sharp crease otherwise leave holes in the concave
+  *    band of the cubic fit;
   *  - adjacent regions whose shared boundary is not concave are merged, and regions
   *    below a minimum size are folded into their neighbours (sdau/region_merging.h).
   *
@@ -242,12 +245,25 @@ public:
   getVariationThreshold () const { return variation_threshold_; }
 
   /** \brief Adjacent parts are merged while the fraction of concave points on their boundary
-    * is below this (default 0.5; 0 disables). */
+    * is below this (default 0.55; 0 disables). */
   void
   setMergeConcaveFraction (double f) { merge_concave_fraction_ = f; }
 
   double
   getMergeConcaveFraction () const { return merge_concave_fraction_; }
+
+  /** \brief Sharp concave folds (beyond the paper): the two ends of a kNN arc whose normals
+    * turn towards each other by more than this angle, each end on the outer side of the
+    * other's tangent plane, count as the deepest concave points (sdau/crease_folds.h). They
+    * close the holes that arcs across a sharp crease leave in the concave band of the cubic
+    * fit (a head leaking into the torso through its neck). Degrees, default 40; 0 disables.
+    * Not applied under heavy noise (median k_p > 0.05, see setNoiseNeighbourFactor), where
+    * noise folds the normals everywhere. */
+  void
+  setFoldAngle (double degrees) { fold_angle_ = degrees; }
+
+  double
+  getFoldAngle () const { return fold_angle_; }
 
   /** \brief Parts below this fraction of the points are merged into a neighbour
     * (default 0.01). */
@@ -366,7 +382,8 @@ private:
   double noise_factor_ = 0.5;
   bool core_marker_ = true;
   double variation_threshold_ = 0.34;
-  double merge_concave_fraction_ = 0.5;
+  double merge_concave_fraction_ = 0.55;
+  double fold_angle_ = 40.0;
   double min_part_fraction_ = 0.01;
   unsigned int threads_ = 1;
   int noise_neighbour_factor_ = 8;

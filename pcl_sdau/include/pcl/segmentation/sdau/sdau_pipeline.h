@@ -49,7 +49,8 @@ struct PipelineParameters
   double noise_factor = 0.5;
   bool core_marker = true;
   double variation_threshold = 0.34;
-  double merge_concave_fraction = 0.5;
+  double merge_concave_fraction = 0.55;
+  double fold_angle = 40.0; ///< sharp concave folds (degrees; 0: off)
   double min_part_fraction = 0.01;
   unsigned int threads = 1; ///< 0 = automatic
   int noise_neighbour_factor = 8; ///< wider fits under heavy noise (<= 1: off)
