@@ -172,6 +172,11 @@ TEST (SDAUSegmentation, GeneratedSamples)
 // Known failure: with 1 % noise (sigma about one spacing) the wider fits of heavy noise bring
 // the table to its 5 parts (1-RI 0.074, from 12 parts and 0.59), but the star still comes out
 // in 10 parts (1-RI 0.102, from 18 and 0.192) and the humanoid in 5 (0.147, from 7 and 0.213).
+// The wide fits (radius about the legs' radius) blur the creases: the legs' tops go to the
+// body and arms are cut where noise concavities pile up. Tried without success (global
+// settings; docs/BENCHMARKS.md): concave penalty 5 or 50, noise factor 0.3 or 1, merge
+// threshold 0.7, geodesic markers only (star 5 parts at persistence 0.1 but 1-RI 0.063 to
+// 0.072), MLS smoothing of the positions before the fits.
 TEST (SDAUSegmentation, DISABLED_GeneratedSamplesOnePercentNoise)
 {
   if (!checkGeneratedSamples ({"_noise1"}))
