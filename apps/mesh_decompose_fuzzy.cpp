@@ -43,6 +43,9 @@ printOptions ()
               "                          automatic k only; 0: off, the paper (default %g)\n", d.getLeafMergeConcavity ());
   print_info ("  --leaf-merge-protrusion P  but keep a boundary whose length / sqrt (smaller\n"
               "                          leaf area) is below P; 0 off (default %g)\n", d.getLeafMergeProtrusion ());
+  print_info ("  --leaf-merge-weak-protrusion W  salience trade-off: the protrusion threshold\n"
+              "                          grows from W on a boundary with no concavity to P at\n"
+              "                          concavity C; < 0 off, a flat P (default %g)\n", d.getLeafMergeWeakProtrusion ());
   print_info ("  --no-split-components   paper's behaviour: a component whose top split comes out\n"
               "                          whole stays one part (default: split with k = 2, 3, 4)\n");
   print_info ("  --soft-update           paper's probability-weighted representative update\n"
@@ -94,6 +97,8 @@ run (int argc, char** argv, const std::shared_ptr<const pcl::mesh_decomp::Triang
   double leaf_merge = d.getLeafMergeConcavity (), leaf_protrusion = d.getLeafMergeProtrusion ();
   pcl::console::parse_argument (argc, argv, "--leaf-merge", leaf_merge);
   pcl::console::parse_argument (argc, argv, "--leaf-merge-protrusion", leaf_protrusion);
+  double leaf_weak_protrusion = d.getLeafMergeWeakProtrusion ();
+  pcl::console::parse_argument (argc, argv, "--leaf-merge-weak-protrusion", leaf_weak_protrusion);
 
   pcl::console::parse_argument (argc, argv, "--min-faces", faces);
   pcl::console::parse_argument (argc, argv, "--level", level);
@@ -113,6 +118,7 @@ run (int argc, char** argv, const std::shared_ptr<const pcl::mesh_decomp::Triang
   d.setMinPatchArea (area);
   d.setLeafMergeConcavity (leaf_merge);
   d.setLeafMergeProtrusion (leaf_protrusion);
+  d.setLeafMergeWeakProtrusion (leaf_weak_protrusion);
   if (pcl::console::find_switch (argc, argv, "--no-split-components"))
     d.setSplitComponents (false);
   d.setHardRepresentativeUpdate (!pcl::console::find_switch (argc, argv, "--soft-update"));

@@ -435,7 +435,8 @@ FuzzyCutDecomposition::mergeWeakLeaves ()
   std::vector<int> labels = hierarchy_.labels (-1);
   if (mesh_decomp::mergeWeakLeafBoundaries (dual_->graph (), strength, length, geometry_->areas,
                                             leaf_merge_concavity_, leaf_merge_protrusion_,
-                                            split_components_ ? 2 : 1, labels) == 0)
+                                            split_components_ ? 2 : 1, labels,
+                                            leaf_merge_weak_protrusion_) == 0)
     return;
   // labels number the leaves in depth-first order, as hierarchy_.leaves () lists them.
   const auto leaves = hierarchy_.leaves ();

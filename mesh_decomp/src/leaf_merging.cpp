@@ -27,7 +27,7 @@ int
 mergeWeakLeafBoundaries (const pcl::decomp::CsrGraph& graph, const std::vector<double>& strength,
                          const std::vector<double>& length, const std::vector<double>& area,
                          double min_strength, double min_protrusion, int min_patches,
-                         std::vector<int>& labels)
+                         std::vector<int>& labels, double weak_protrusion)
 {
   const std::size_t n = graph.numNodes ();
   if (labels.size () != n || n == 0)
@@ -63,6 +63,13 @@ mergeWeakLeafBoundaries (const pcl::decomp::CsrGraph& graph, const std::vector<d
   std::vector<int> component_patches (p, 0);
   for (std::size_t i = 0; i < p; ++i)
     ++component_patches[component.find (i)];
+  // Salience trade-off: the neck a protrusion needs, to be kept, narrows as its boundary
+  // gets less concave (linear in S from weak_protrusion at S = 0 to min_protrusion at S =
+  // min_strength).
+  const bool tradeoff = weak_protrusion >= 0.0 && min_strength > 0.0;
+  const auto protrusionThreshold = [&] (double s) {
+    return tradeoff ? weak_protrusion + (min_protrusion - weak_protrusion) * s / min_strength : min_protrusion;
+  };
   pcl::decomp::UnionFind uf (p);
   int merges = 0;
   while (true)
@@ -79,7 +86,7 @@ mergeWeakLeafBoundaries (const pcl::decomp::CsrGraph& graph, const std::vector<d
       if (component_patches[component.find (key.first)] <= min_patches)
         continue;
       const double smaller = std::min (patch_area[key.first], patch_area[key.second]);
-      if (min_protrusion > 0.0 && smaller > 0.0 && b.length / std::sqrt (smaller) < min_protrusion)
+      if (smaller > 0.0 && b.length / std::sqrt (smaller) < protrusionThreshold (s))
         continue;
       weakest_strength = s;
       weakest = key;

@@ -81,6 +81,50 @@ distinct (const std::vector<int>& labels)
   return std::set<int> (labels.begin (), labels.end ()).size ();
 }
 
+// The tube of cylinder () whose wall flares out above z = kink (radius 1 + flare (z - kink)):
+// a shallow concave crease ring at z = kink; flare = 0 is the plain tube.
+TriangleMesh
+flaredTube (int around, int along, double height, double kink, double flare)
+{
+  TriangleMesh m = cylinder (around, along, height);
+  for (auto& v : m.vertices)
+    if (v.z () > kink && v.head<2> ().norm () > 1e-9)
+    {
+      const double r = 1.0 + flare * (v.z () - kink);
+      v.head<2> () *= r / v.head<2> ().norm ();
+    }
+  return m;
+}
+
+// Labels 1 above the height cut, 0 below (by face centroid).
+std::vector<int>
+cutAbove (const TriangleMesh& mesh, double cut)
+{
+  std::vector<int> labels (mesh.numFaces ());
+  for (std::size_t f = 0; f < mesh.numFaces (); ++f)
+  {
+    const auto& t = mesh.faces[f];
+    const double z = mesh.vertices[t[0]].z () + mesh.vertices[t[1]].z () + mesh.vertices[t[2]].z ();
+    labels[f] = z > 3.0 * cut ? 1 : 0;
+  }
+  return labels;
+}
+
+// Length-weighted mean strength of the boundary between labels 0 and 1.
+double
+boundaryStrength (const Weights& w, const std::vector<int>& labels)
+{
+  double length = 0.0, sum = 0.0;
+  for (std::size_t u = 0; u < w.graph.numNodes (); ++u)
+    for (auto a = w.graph.begin (u); a < w.graph.end (u); ++a)
+      if (labels[u] != labels[w.graph.target (a)])
+      {
+        length += w.length[a];
+        sum += w.length[a] * w.strength[a];
+      }
+  return length > 0.0 ? sum / length : 0.0;
+}
+
 } // namespace
 
 TEST (LeafMerging, CylinderHalvesWithoutACreaseAreJoined)
@@ -123,6 +167,36 @@ TEST (LeafMerging, ShortCutAroundAProtrusionIsKept)
   EXPECT_EQ (pcl::mesh_decomp::mergeWeakLeafBoundaries (w.graph, w.strength, w.length, w.area, 2.0, 2.5, 1, out), 0);
   EXPECT_EQ (pcl::mesh_decomp::mergeWeakLeafBoundaries (w.graph, w.strength, w.length, w.area, 2.0, 0.0, 1, out), 1);
   EXPECT_EQ (distinct (out), 1u);
+}
+
+TEST (LeafMerging, SalienceTradeOffDropsTheProtectionOfACutWithoutConcavity)
+{
+  // The end piece of a tube above z = 3 (length / sqrt (area) = 2 pi / sqrt (3 pi) = 2.05):
+  // a flat protrusion threshold of 3 keeps it whether or not the cut lies on a crease.
+  // With the trade-off (threshold 0.8 at no concavity, 3 at the merge concavity) the
+  // smooth cut loses its protection and is merged, while the same cut on a shallow concave
+  // crease (the wall flares out above it) stays: there the threshold is near 3.
+  const TriangleMesh plain = flaredTube (32, 32, 4.0, 3.0, 0.0);
+  const TriangleMesh flared = flaredTube (32, 32, 4.0, 3.0, 0.3);
+  const auto wp = weights (plain), wf = weights (flared);
+  const std::vector<int> labels = cutAbove (plain, 3.0);
+  ASSERT_EQ (labels, cutAbove (flared, 3.0));
+  ASSERT_EQ (distinct (labels), 2u);
+  const double smooth = boundaryStrength (wp, labels), crease = boundaryStrength (wf, labels);
+  EXPECT_LT (smooth, 1e-9);
+  ASSERT_GT (crease, 0.0);
+  // A merge concavity above the crease's: both cuts count as weak.
+  const double concavity = 1.25 * crease;
+  std::vector<int> out = labels;
+  EXPECT_EQ (pcl::mesh_decomp::mergeWeakLeafBoundaries (wp.graph, wp.strength, wp.length, wp.area, concavity, 3.0, 1, out), 0);
+  out = labels;
+  EXPECT_EQ (pcl::mesh_decomp::mergeWeakLeafBoundaries (wf.graph, wf.strength, wf.length, wf.area, concavity, 3.0, 1, out), 0);
+  out = labels;
+  EXPECT_EQ (pcl::mesh_decomp::mergeWeakLeafBoundaries (wp.graph, wp.strength, wp.length, wp.area, concavity, 3.0, 1, out, 0.8), 1);
+  EXPECT_EQ (distinct (out), 1u);
+  out = labels;
+  EXPECT_EQ (pcl::mesh_decomp::mergeWeakLeafBoundaries (wf.graph, wf.strength, wf.length, wf.area, concavity, 3.0, 1, out, 0.8), 0);
+  EXPECT_EQ (out, labels);
 }
 
 TEST (LeafMerging, DumbbellKeepsItsThreePartsAndLosesAnExtraCut)

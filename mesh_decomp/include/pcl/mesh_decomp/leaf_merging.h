@@ -28,6 +28,13 @@ namespace mesh_decomp
   * statistics of a merged patch are the sums of its members', so the order is re-evaluated
   * after every merge (union-find over patches). min_protrusion = 0 never protects.
   *
+  * Salience trade-off (weak_protrusion >= 0): the protection threshold grows linearly with
+  * the boundary's concavity, from weak_protrusion at S = 0 to min_protrusion at S =
+  * min_strength. A boundary on smooth or convex surface (a cup's wall cut off its bottom, a
+  * table top sliced along its rim) then needs a much narrower neck to stand than one on a
+  * shallow crease, as part salience weighs both the boundary's strength and the part's
+  * protrusion. weak_protrusion < 0: a flat threshold min_protrusion (the rule without it).
+  *
   * \param[in] graph face dual graph (both arc directions present)
   * \param[in] strength per arc, in arc order
   * \param[in] length per arc: length of the shared mesh edge
@@ -37,6 +44,7 @@ namespace mesh_decomp
   * \param[in] min_patches no merge leaves a connected component with fewer patches (>= 1)
   * \param[in,out] labels one patch label per node (>= 0); merged patches take the label of
   *   one of their members
+  * \param[in] weak_protrusion protection threshold of a boundary with no concavity; < 0 off
   * \return the number of merges
   *
   * O(m) to gather the boundaries, then O(p^2) per merge on the p patches.
@@ -45,7 +53,7 @@ int
 mergeWeakLeafBoundaries (const pcl::decomp::CsrGraph& graph, const std::vector<double>& strength,
                          const std::vector<double>& length, const std::vector<double>& area,
                          double min_strength, double min_protrusion, int min_patches,
-                         std::vector<int>& labels);
+                         std::vector<int>& labels, double weak_protrusion = -1.0);
 
 /** \brief Per dual arc, the boundary strength and length used by mergeWeakLeafBoundaries:
   * Ang_Dist / avg(Ang_Dist) on concave arcs and 0 on convex ones (cuts along or across

@@ -183,10 +183,23 @@ public:
 
   /** \brief A weak boundary is still kept when its length over the square root of the smaller
     * leaf's area is below this (a limb or handle on a smooth joint; a cylinder of radius r
-    * and length h cut off gives sqrt (2 pi r / h)). 0: no boundary is protected. Default 2
-    * (dev split: 1.5 gives 0.180 with 7.4 parts per model, 2 0.180 with 8.2, 2.5 0.185). */
+    * and length h cut off gives sqrt (2 pi r / h)). 0: no boundary is protected. With the
+    * salience trade-off (setLeafMergeWeakProtrusion) this is the threshold at the merge
+    * concavity. Default 3 (dev split, trade-off 0.8: 2 gives 0.173, 3 0.164, 4 0.165; without
+    * the trade-off: 1.5 0.170, 2 0.171, 3 0.202). */
   void setLeafMergeProtrusion (double value) { leaf_merge_protrusion_ = value; }
   double getLeafMergeProtrusion () const { return leaf_merge_protrusion_; }
+
+  /** \brief Salience trade-off for the leaf merge: the protrusion threshold of a weak
+    * boundary grows linearly with its concavity, from this value on a boundary with no
+    * concave arc to setLeafMergeProtrusion at setLeafMergeConcavity, so a cut on smooth or
+    * convex surface (a cup's wall from its bottom, a table top along its rim) needs a much
+    * narrower neck to stand than one on a shallow crease. < 0: off, a flat threshold.
+    * Default 0.8 (dev split, with protrusion 3 and the other defaults: off 0.202 with 9.4
+    * parts per model (0.171 with protrusion 2); 0.5 0.169; 0.8 0.164 with 7.4 parts; cups
+    * 0.197 to 0.061, busts 0.370 to 0.307, humans 0.122 to 0.150: smooth joints of limbs). */
+  void setLeafMergeWeakProtrusion (double value) { leaf_merge_weak_protrusion_ = value; }
+  double getLeafMergeWeakProtrusion () const { return leaf_merge_weak_protrusion_; }
 
   /** \brief Beyond the paper: when the automatic top-level split of a component yields one
     * patch (its concave dihedral spread is below the threshold, or a representative lands on
@@ -293,7 +306,8 @@ private:
   double min_dihedral_spread_ = 0.2;
   double min_boundary_concavity_ = 2.0;
   double leaf_merge_concavity_ = 3.0;
-  double leaf_merge_protrusion_ = 2.0;
+  double leaf_merge_protrusion_ = 3.0;
+  double leaf_merge_weak_protrusion_ = 0.8;
   bool split_components_ = true;
   bool star_shaped_ = false;
   bool hard_update_ = true;
