@@ -46,6 +46,8 @@ printOptions ()
   print_info ("  --leaf-merge-weak-protrusion W  salience trade-off: the protrusion threshold\n"
               "                          grows from W on a boundary with no concavity to P at\n"
               "                          concavity C; < 0 off, a flat P (default %g)\n", d.getLeafMergeWeakProtrusion ());
+  print_info ("  --leaf-merge-rings R    boundary concavity also over the smoothed normals of R\n"
+              "                          face rings on either side; 0 off (default %d)\n", d.getLeafMergeRings ());
   print_info ("  --no-split-components   paper's behaviour: a component whose top split comes out\n"
               "                          whole stays one part (default: split with k = 2, 3, 4)\n");
   print_info ("  --soft-update           paper's probability-weighted representative update\n"
@@ -119,6 +121,9 @@ run (int argc, char** argv, const std::shared_ptr<const pcl::mesh_decomp::Triang
   d.setLeafMergeConcavity (leaf_merge);
   d.setLeafMergeProtrusion (leaf_protrusion);
   d.setLeafMergeWeakProtrusion (leaf_weak_protrusion);
+  int leaf_rings = d.getLeafMergeRings ();
+  pcl::console::parse_argument (argc, argv, "--leaf-merge-rings", leaf_rings);
+  d.setLeafMergeRings (leaf_rings);
   if (pcl::console::find_switch (argc, argv, "--no-split-components"))
     d.setSplitComponents (false);
   d.setHardRepresentativeUpdate (!pcl::console::find_switch (argc, argv, "--soft-update"));

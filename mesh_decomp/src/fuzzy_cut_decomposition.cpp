@@ -151,6 +151,7 @@ FuzzyCutDecomposition::segment (std::vector<pcl::PointIndices>& parts)
       !checkParameter (min_avg_distance_ >= 0.0, "minimum average distance must be >= 0") ||
       !checkParameter (min_dihedral_spread_ >= 0.0, "minimum dihedral spread must be >= 0") ||
       !checkParameter (min_boundary_concavity_ >= 0.0, "minimum boundary concavity must be >= 0") ||
+      !checkParameter (leaf_merge_rings_ >= 0, "leaf-merge rings must be >= 0") ||
       !checkParameter (min_patch_area_ >= 0.0 && min_patch_area_ < 1.0, "minimum patch area must be in [0, 1)") ||
       !checkParameter (min_patch_faces_ >= 1, "minimum patch faces must be >= 1") ||
       !checkParameter (simplification_target_ == 0 || simplification_target_ >= 100,
@@ -433,6 +434,8 @@ FuzzyCutDecomposition::mergeWeakLeaves ()
   std::vector<double> strength, length;
   mesh_decomp::leafBoundaryWeights (*mesh_, *topology_, *dual_, *distance_, strength, length);
   std::vector<int> labels = hierarchy_.labels (-1);
+  mesh_decomp::wideBoundaryConcavity (dual_->graph (), *geometry_, distance_->averageAngularDistance (), labels,
+                                      leaf_merge_rings_, strength);
   if (mesh_decomp::mergeWeakLeafBoundaries (dual_->graph (), strength, length, geometry_->areas,
                                             leaf_merge_concavity_, leaf_merge_protrusion_,
                                             split_components_ ? 2 : 1, labels,

@@ -146,6 +146,73 @@ leafBoundaryWeights (const TriangleMesh& mesh, const MeshTopology& topology, con
   }
 }
 
+void
+wideBoundaryConcavity (const pcl::decomp::CsrGraph& graph, const FaceGeometry& geometry, double avg_ang,
+                       const std::vector<int>& labels, int rings, std::vector<double>& strength)
+{
+  const std::size_t n = graph.numNodes ();
+  if (rings <= 0 || !(avg_ang > 0.0) || labels.size () != n || strength.size () != graph.numArcs () ||
+      geometry.areas.size () != n)
+    return;
+  // Smoothed normal and centroid per boundary face, computed once (index into `smooth`).
+  std::vector<int> slot (n, -1);
+  std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> smooth;
+  std::vector<int> visited (n, -1);
+  std::vector<pcl::index_t> frontier, next, reached;
+  const auto smoothed = [&] (pcl::index_t f) -> const std::pair<Eigen::Vector3d, Eigen::Vector3d>& {
+    if (slot[f] >= 0)
+      return smooth[slot[f]];
+    const int stamp = static_cast<int> (smooth.size ());
+    reached.assign (1, f);
+    frontier.assign (1, f);
+    visited[f] = stamp;
+    for (int r = 0; r < rings && !frontier.empty (); ++r)
+    {
+      next.clear ();
+      for (const auto u : frontier)
+        for (auto a = graph.begin (u); a < graph.end (u); ++a)
+        {
+          const pcl::index_t v = graph.target (a);
+          if (visited[v] != stamp && labels[v] == labels[f])
+          {
+            visited[v] = stamp;
+            next.push_back (v);
+            reached.push_back (v);
+          }
+        }
+      frontier.swap (next);
+    }
+    Eigen::Vector3d normal = Eigen::Vector3d::Zero (), centroid = Eigen::Vector3d::Zero ();
+    double area = 0.0;
+    for (const auto u : reached)
+    {
+      normal += geometry.areas[u] * geometry.normals[u];
+      centroid += geometry.areas[u] * geometry.centroids[u];
+      area += geometry.areas[u];
+    }
+    if (area > 0.0 && normal.norm () > 0.0)
+      smooth.emplace_back (normal.normalized (), centroid / area);
+    else
+      smooth.emplace_back (geometry.normals[f], geometry.centroids[f]);
+    slot[f] = stamp;
+    return smooth.back ();
+  };
+  for (std::size_t u = 0; u < n; ++u)
+    for (auto a = graph.begin (u); a < graph.end (u); ++a)
+    {
+      const pcl::index_t v = graph.target (a);
+      if (labels[u] == labels[v])
+        continue;
+      // Copies: the second call may grow `smooth`.
+      const auto fu = smoothed (static_cast<pcl::index_t> (u));
+      const auto& fv = smoothed (v);
+      if ((fu.first - fv.first).dot (fv.second - fu.second) <= 0.0)
+        continue;
+      const double cosine = std::clamp (fu.first.dot (fv.first), -1.0, 1.0);
+      strength[a] = std::max (strength[a], (1.0 - cosine) / avg_ang);
+    }
+}
+
 namespace
 {
 struct Subtree

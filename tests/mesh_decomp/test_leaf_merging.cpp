@@ -24,9 +24,10 @@ using test_meshes::loadSample;
 namespace
 {
 // A closed cylinder of radius 1 along z from 0 to height, with fan caps; waist > 0 narrows
-// it smoothly in the middle (radius 1 - waist sin (pi z / height)).
+// it smoothly in the middle (radius 1 - waist sin (pi z / height)); alternate flips the
+// diagonal of every other quad (a triangulation without a preferred direction).
 TriangleMesh
-cylinder (int around, int along, double height, double waist = 0.0)
+cylinder (int around, int along, double height, double waist = 0.0, bool alternate = false)
 {
   TriangleMesh m;
   for (int j = 0; j <= along; ++j)
@@ -40,6 +41,12 @@ cylinder (int around, int along, double height, double waist = 0.0)
   for (int j = 0; j < along; ++j)
     for (int i = 0; i < around; ++i)
     {
+      if (alternate && (i + j) % 2 == 1)
+      {
+        m.faces.push_back ({id (i, j), id (i + 1, j), id (i, j + 1)});
+        m.faces.push_back ({id (i + 1, j), id (i + 1, j + 1), id (i, j + 1)});
+        continue;
+      }
       m.faces.push_back ({id (i, j), id (i + 1, j), id (i + 1, j + 1)});
       m.faces.push_back ({id (i, j), id (i + 1, j + 1), id (i, j + 1)});
     }
@@ -197,6 +204,53 @@ TEST (LeafMerging, SalienceTradeOffDropsTheProtectionOfACutWithoutConcavity)
   out = labels;
   EXPECT_EQ (pcl::mesh_decomp::mergeWeakLeafBoundaries (wf.graph, wf.strength, wf.length, wf.area, concavity, 3.0, 1, out, 0.8), 0);
   EXPECT_EQ (out, labels);
+}
+
+TEST (LeafMerging, WideConcavitySeesASmoothValleyButNotASmoothWall)
+{
+  // A tube with a smooth waist (radius 1 - 0.3 sin (pi z / 4)) cut at its narrowest ring,
+  // z = 2: the valley's bend is spread over many rows, each arc on the cut is nearly flat.
+  // The same cut on a plain tube has no bend at all. Seen over 5 face rings on either side,
+  // the waist cut is concave and is kept; the plain one stays weak and is merged.
+  // Diagonals alternate: with all of them one way, the breadth-first rings are skewed along
+  // the cut and the tube's roundness across that offset would hide the valley.
+  const TriangleMesh waist = cylinder (32, 32, 4.0, 0.3, true), plain = cylinder (32, 32, 4.0, 0.0, true);
+  const std::vector<int> labels = cutAbove (waist, 2.0);
+  ASSERT_EQ (labels, cutAbove (plain, 2.0));
+  auto ww = weights (waist), wp = weights (plain);
+  const double narrow = boundaryStrength (ww, labels), flat = boundaryStrength (wp, labels);
+  const auto wide = [&labels] (const TriangleMesh& mesh, Weights& w) {
+    const pcl::mesh_decomp::MeshTopology topology (mesh);
+    const auto geometry = pcl::mesh_decomp::computeFaceGeometry (mesh);
+    const pcl::mesh_decomp::DualGraph dual (mesh, topology, geometry);
+    const pcl::mesh_decomp::DualGraphDistance distance (dual, 0.5, 0.1);
+    pcl::mesh_decomp::wideBoundaryConcavity (w.graph, geometry, distance.averageAngularDistance (), labels, 5,
+                                             w.strength);
+  };
+  auto ww5 = ww, wp5 = wp;
+  wide (waist, ww5);
+  wide (plain, wp5);
+  const double narrow5 = boundaryStrength (ww5, labels), flat5 = boundaryStrength (wp5, labels);
+  EXPECT_LT (flat, 1e-9);
+  EXPECT_LT (flat5, 1e-9);
+  ASSERT_GT (narrow5, 5.0 * narrow);
+  // Arcs off the boundary are untouched.
+  for (std::size_t u = 0; u < ww.graph.numNodes (); ++u)
+    for (auto a = ww.graph.begin (u); a < ww.graph.end (u); ++a)
+      if (labels[u] == labels[ww.graph.target (a)])
+        ASSERT_EQ (ww5.strength[a], ww.strength[a]);
+  const double threshold = std::sqrt (narrow * narrow5);
+  std::vector<int> out = labels;
+  EXPECT_EQ (pcl::mesh_decomp::mergeWeakLeafBoundaries (ww.graph, ww.strength, ww.length, ww.area, threshold, 0.0, 1, out), 1);
+  out = labels;
+  EXPECT_EQ (pcl::mesh_decomp::mergeWeakLeafBoundaries (ww5.graph, ww5.strength, ww5.length, ww5.area, threshold, 0.0, 1, out), 0);
+  out = labels;
+  EXPECT_EQ (pcl::mesh_decomp::mergeWeakLeafBoundaries (wp5.graph, wp5.strength, wp5.length, wp5.area, threshold, 0.0, 1, out), 1);
+  // rings = 0 changes nothing.
+  auto same = ww;
+  const auto geometry = pcl::mesh_decomp::computeFaceGeometry (waist);
+  pcl::mesh_decomp::wideBoundaryConcavity (same.graph, geometry, 1.0, labels, 0, same.strength);
+  EXPECT_EQ (same.strength, ww.strength);
 }
 
 TEST (LeafMerging, DumbbellKeepsItsThreePartsAndLosesAnExtraCut)

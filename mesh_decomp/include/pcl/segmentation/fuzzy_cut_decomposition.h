@@ -43,7 +43,9 @@ class DualGraphDistance;
   *    tree (DecompositionHierarchy) whose leaves are the decomposition;
   * 8. beyond the paper, both switchable: a component whose top split comes out whole is split
   *    with a given k (setSplitComponents), and leaves whose common boundary is not a concave
-  *    crease are merged (setLeafMergeConcavity, leaf_merging.h, O(m + p^3) on p leaves).
+  *    crease are merged (setLeafMergeConcavity, leaf_merging.h, O(m + p^3) on p leaves),
+  *    the concavity seen over several face rings (setLeafMergeRings) and a weaker boundary
+  *    needing a narrower neck to be kept as a protrusion (setLeafMergeWeakProtrusion).
   *
   * Cost: no distance table is ever built. Every distance comes from a cached single-source
   * Dijkstra run on the patch's own dual subgraph, about k_max + 4 (iterations + 1) k runs per
@@ -176,8 +178,10 @@ public:
     * level including the top one, cuts through smooth or convex surface (cup walls, table
     * tops and rims, fish bodies); merged leaves hang under their lowest common ancestor.
     * With setSplitComponents, a component keeps two leaves at least. 0 disables (the paper's
-    * behaviour). Default 3 (dev split, 1-RI with automatic k and the other defaults: 0
-    * (off) 0.224 with 10.5 parts per model, 2 0.182, 3 0.180 with 8.2, 4 0.181). */
+    * behaviour). Default 7, on the scale of the wide concavity (setLeafMergeRings 5; dev
+    * split, 1-RI with automatic k and the other defaults: 0 (off) 0.213 with 10.3 parts per
+    * model, 5 0.164, 7 0.158 with 7.2, 8 0.159, 10 0.166 with 6.6). Without the wide
+    * concavity and the salience trade-off, 3 was best (0.171). */
   void setLeafMergeConcavity (double value) { leaf_merge_concavity_ = value; }
   double getLeafMergeConcavity () const { return leaf_merge_concavity_; }
 
@@ -185,8 +189,9 @@ public:
     * leaf's area is below this (a limb or handle on a smooth joint; a cylinder of radius r
     * and length h cut off gives sqrt (2 pi r / h)). 0: no boundary is protected. With the
     * salience trade-off (setLeafMergeWeakProtrusion) this is the threshold at the merge
-    * concavity. Default 3 (dev split, trade-off 0.8: 2 gives 0.173, 3 0.164, 4 0.165; without
-    * the trade-off: 1.5 0.170, 2 0.171, 3 0.202). */
+    * concavity. Default 3.5 (dev split with the other defaults: 3 0.159, 3.5 0.158, 4 0.158
+    * (at concavity 8); without wide concavity, concavity 3: 2 0.173, 3 0.164, 4 0.165;
+    * without the trade-off either: 1.5 0.170, 2 0.171, 3 0.202). */
   void setLeafMergeProtrusion (double value) { leaf_merge_protrusion_ = value; }
   double getLeafMergeProtrusion () const { return leaf_merge_protrusion_; }
 
@@ -195,11 +200,23 @@ public:
     * concave arc to setLeafMergeProtrusion at setLeafMergeConcavity, so a cut on smooth or
     * convex surface (a cup's wall from its bottom, a table top along its rim) needs a much
     * narrower neck to stand than one on a shallow crease. < 0: off, a flat threshold.
-    * Default 0.8 (dev split, with protrusion 3 and the other defaults: off 0.202 with 9.4
-    * parts per model (0.171 with protrusion 2); 0.5 0.169; 0.8 0.164 with 7.4 parts; cups
-    * 0.197 to 0.061, busts 0.370 to 0.307, humans 0.122 to 0.150: smooth joints of limbs). */
+    * Default 0.8 (dev split, without wide concavity, concavity 3 and protrusion 3: off 0.202
+    * with 9.4 parts per model (0.171 with protrusion 2); 0.5 0.169; 0.8 0.164 with 7.4
+    * parts; cups 0.197 to 0.061, busts 0.370 to 0.307, humans 0.122 to 0.150: smooth joints
+    * of limbs; with the defaults, 1.1 gives 0.158 too). */
   void setLeafMergeWeakProtrusion (double value) { leaf_merge_weak_protrusion_ = value; }
   double getLeafMergeWeakProtrusion () const { return leaf_merge_weak_protrusion_; }
+
+  /** \brief Wide boundary concavity for the leaf merge (pcl::mesh_decomp::
+    * wideBoundaryConcavity): each boundary arc's strength is raised to the concavity between
+    * the smoothed normals of this many face rings on either side, so a wide smooth valley or
+    * a crease the cut misses by a face or two counts. 0: off, only the arcs on the cut.
+    * Default 5 (dev split, concavity 8 and protrusion 3.5 with the other defaults: 0.159;
+    * rings 6 0.159; with protrusion 3: 0 (concavity 3) 0.164, 1 (concavity 4) 0.168, 2
+    * (5) 0.165, 3 (5) 0.163, 4 (7) 0.162, 5 (8) 0.162). Counted on the decomposed mesh
+    * (the simplified one above the simplification threshold). */
+  void setLeafMergeRings (int rings) { leaf_merge_rings_ = rings; }
+  int getLeafMergeRings () const { return leaf_merge_rings_; }
 
   /** \brief Beyond the paper: when the automatic top-level split of a component yields one
     * patch (its concave dihedral spread is below the threshold, or a representative lands on
@@ -305,9 +322,10 @@ private:
   double min_avg_distance_ = 0.1;
   double min_dihedral_spread_ = 0.2;
   double min_boundary_concavity_ = 2.0;
-  double leaf_merge_concavity_ = 3.0;
-  double leaf_merge_protrusion_ = 3.0;
+  double leaf_merge_concavity_ = 7.0;
+  double leaf_merge_protrusion_ = 3.5;
   double leaf_merge_weak_protrusion_ = 0.8;
+  int leaf_merge_rings_ = 5;
   bool split_components_ = true;
   bool star_shaped_ = false;
   bool hard_update_ = true;
