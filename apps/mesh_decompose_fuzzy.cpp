@@ -25,6 +25,9 @@ printOptions ()
   print_info ("  --eta E                 angular factor of convex edges, (0,1] (default %g)\n", d.getConvexEta ());
   print_info ("  --epsilon E             fuzzy-region half width, [0,0.5) (default %g)\n", d.getEpsilon ());
   print_info ("  --max-k N               largest automatic k per split (default %d)\n", d.getMaxPatchesPerLevel ());
+  print_info ("  --gap-exponent X        automatic k where (G(k) - G(k+1)) / G(k)^X is largest;\n"
+              "                          0: the paper's largest drop, 1: relative (default %g)\n",
+              d.getGapDropExponent ());
   print_info ("  --iterations N          fuzzy-clustering iteration bound (default %d)\n", d.getMaxIterations ());
   print_info ("  --avg-samples N         samples for binary average distances (default %d)\n",
               d.getAverageDistanceSamples ());
@@ -47,6 +50,8 @@ printOptions ()
               "                          whole stays one part (default: split with k = 2, 3, 4)\n");
   print_info ("  --soft-update           paper's probability-weighted representative update\n"
               "                          (default: hard, median of the faces each one wins)\n");
+  print_info ("  --crumb-retries N       beyond the paper: re-pick representatives that got a crumb,\n"
+              "                          up to N times; 0: the paper (default %d)\n", d.getCrumbRetries ());
   print_info ("  --min-area F            merge parts below F x component area (default %g)\n", d.getMinPatchArea ());
   print_info ("  --min-faces N           do not split patches with fewer faces (default %d)\n",
               d.getMinPatchFaces ());
@@ -96,6 +101,12 @@ run (int argc, char** argv, const std::shared_ptr<const pcl::mesh_decomp::Triang
   pcl::console::parse_argument (argc, argv, "--leaf-merge-protrusion", leaf_protrusion);
 
   pcl::console::parse_argument (argc, argv, "--min-faces", faces);
+  int crumb_retries = d.getCrumbRetries ();
+  pcl::console::parse_argument (argc, argv, "--crumb-retries", crumb_retries);
+  d.setCrumbRetries (crumb_retries);
+  double gap_exponent = d.getGapDropExponent ();
+  pcl::console::parse_argument (argc, argv, "--gap-exponent", gap_exponent);
+  d.setGapDropExponent (gap_exponent);
   pcl::console::parse_argument (argc, argv, "--level", level);
   d.setDelta (delta);
   d.setConvexEta (eta);

@@ -19,6 +19,7 @@
 #include <algorithm>
 #include <cmath>
 #include <deque>
+#include <iterator>
 #include <numeric>
 #include <string>
 
@@ -153,6 +154,8 @@ FuzzyCutDecomposition::segment (std::vector<pcl::PointIndices>& parts)
       !checkParameter (min_boundary_concavity_ >= 0.0, "minimum boundary concavity must be >= 0") ||
       !checkParameter (min_patch_area_ >= 0.0 && min_patch_area_ < 1.0, "minimum patch area must be in [0, 1)") ||
       !checkParameter (min_patch_faces_ >= 1, "minimum patch faces must be >= 1") ||
+      !checkParameter (crumb_retries_ >= 0, "crumb retries must be >= 0") ||
+      !checkParameter (gap_drop_exponent_ >= 0.0 && gap_drop_exponent_ <= 1.0, "gap drop exponent must be in [0, 1]") ||
       !checkParameter (simplification_target_ == 0 || simplification_target_ >= 100,
                        "simplification target must be 0 or >= 100") ||
       !checkParameter (simplification_threshold_ >= 0, "simplification threshold must be >= 0") ||
@@ -325,34 +328,17 @@ FuzzyCutDecomposition::splitNode (pcl::index_t node_id, int forced_k, double roo
   if (is_root)
     hierarchy_.node (node_id).representative = faces[centre];
 
-  const int k_max = automatic ? max_k_ : forced_k;
-  std::vector<pcl::index_t> reps;
-  std::vector<double> gaps;
-  mesh_decomp::farthestRepresentatives (cache, centre, k_max + 1, reps, gaps);
-  gap = gaps.size () > 1 ? gaps[1] : 0.0;
-  dijkstra_runs_ += cache.runs ();
-  if (automatic && !is_root &&
-      (avg_distance < min_avg_distance_ * root_avg_distance || gap < min_rep_distance_ * root_gap))
-    return;
-  const int k = automatic ? mesh_decomp::selectPatchCount (gaps, max_k_)
-                          : std::min<int> (forced_k, static_cast<int> (reps.size ()));
-  if (k < 2)
-    return;
-  reps.resize (k);
+  // Every Dijkstra run of this split is counted, whichever way it returns.
+  struct RunCounter
+  {
+    const mesh_decomp::DistanceCache& cache;
+    std::size_t& total;
+    ~RunCounter () { total += cache.runs (); }
+  } run_counter{cache, dijkstra_runs_};
 
-  const std::size_t runs_before = cache.runs ();
-  mesh_decomp::PatchProbabilities prob;
-  mesh_decomp::fuzzyClustering (cache, weight, max_iterations_, hard_update_, reps, prob);
-  if (k == 2 && average_samples_ > 1)
-    mesh_decomp::averageDistanceProbabilities (cache, reps, average_samples_, prob);
-
-  std::vector<int> crisp, best;
-  std::vector<mesh_decomp::FuzzyRegion> regions;
-  mesh_decomp::extractFuzzyRegions (prob, epsilon_, crisp, best, regions);
-  std::vector<int> labels (n);
-  for (std::size_t i = 0; i < n; ++i)
-    labels[i] = crisp[i] >= 0 ? crisp[i] : best[i];
-
+  const double area_scale = total_weight == static_cast<double> (n) && !(geometry_->areas[faces[0]] > 0.0)
+                                ? total_weight : current_component_area_;
+  const double min_patch_weight = min_patch_area_ * area_scale;
   std::vector<double> capacity (sub.arcs.size ()), strength (sub.arcs.size ());
   const double avg_ang = distance_->averageAngularDistance ();
   const double inv_avg_ang = avg_ang > 0.0 ? 1.0 / avg_ang : 0.0;
@@ -361,43 +347,97 @@ FuzzyCutDecomposition::splitNode (pcl::index_t node_id, int forced_k, double roo
     capacity[a] = distance_->capacities ()[sub.arcs[a]];
     strength[a] = distance_->angularDistances ()[sub.arcs[a]] * inv_avg_ang;
   }
-  std::vector<char> terminal (n, 0), side;
-  for (const auto& region : regions)
+
+  const int k_max = automatic ? max_k_ : forced_k;
+  std::vector<pcl::index_t> reps;
+  std::vector<double> gaps;
+  std::vector<int> labels (n);
+  std::vector<FuzzyRegionRecord> records;
+  // Faces of crumb patches of earlier attempts: no representative is picked there again.
+  std::vector<char> excluded;
+  int k = 0;
+  for (int attempt = 0;; ++attempt)
   {
-    // The rim: crisp neighbours of the region on either side.
-    std::vector<pcl::index_t> rim;
-    for (const auto u : region.nodes)
-      for (auto a = sub.graph.begin (u); a < sub.graph.end (u); ++a)
-      {
-        const pcl::index_t v = sub.graph.target (a);
-        if (crisp[v] == region.patch_a || crisp[v] == region.patch_b)
+    mesh_decomp::farthestRepresentatives (cache, centre, k_max + 1, reps, gaps,
+                                          excluded.empty () ? nullptr : &excluded);
+    gap = gaps.size () > 1 ? gaps[1] : 0.0;
+    if (automatic && !is_root &&
+        (avg_distance < min_avg_distance_ * root_avg_distance || gap < min_rep_distance_ * root_gap))
+      return;
+    k = automatic ? mesh_decomp::selectPatchCount (gaps, max_k_, gap_drop_exponent_)
+                  : std::min<int> (forced_k, static_cast<int> (reps.size ()));
+    if (k < 2)
+      return;
+    reps.resize (k);
+
+    mesh_decomp::PatchProbabilities prob;
+    mesh_decomp::fuzzyClustering (cache, weight, max_iterations_, hard_update_, reps, prob);
+    if (k == 2 && average_samples_ > 1)
+      mesh_decomp::averageDistanceProbabilities (cache, reps, average_samples_, prob);
+
+    std::vector<int> crisp, best;
+    std::vector<mesh_decomp::FuzzyRegion> regions;
+    mesh_decomp::extractFuzzyRegions (prob, epsilon_, crisp, best, regions);
+    for (std::size_t i = 0; i < n; ++i)
+      labels[i] = crisp[i] >= 0 ? crisp[i] : best[i];
+
+    records.clear ();
+    std::vector<char> terminal (n, 0), side;
+    for (const auto& region : regions)
+    {
+      // The rim: crisp neighbours of the region on either side.
+      std::vector<pcl::index_t> rim;
+      for (const auto u : region.nodes)
+        for (auto a = sub.graph.begin (u); a < sub.graph.end (u); ++a)
         {
-          terminal[v] = crisp[v] == region.patch_a ? 1 : 2;
-          rim.push_back (v);
+          const pcl::index_t v = sub.graph.target (a);
+          if (crisp[v] == region.patch_a || crisp[v] == region.patch_b)
+          {
+            terminal[v] = crisp[v] == region.patch_a ? 1 : 2;
+            rim.push_back (v);
+          }
         }
-      }
-    mesh_decomp::minCutBoundary (sub.graph, capacity, region.nodes, terminal, side);
-    for (const auto v : rim)
-      terminal[v] = 0;
-    bool touches_a = false, touches_b = false;
-    for (const auto v : rim)
-      (crisp[v] == region.patch_a ? touches_a : touches_b) = true;
-    if (touches_a && touches_b)
-      for (std::size_t i = 0; i < region.nodes.size (); ++i)
-        labels[region.nodes[i]] = side[i] ? region.patch_a : region.patch_b;
-    FuzzyRegionRecord record;
-    record.node = node_id;
-    record.patch_a = region.patch_a;
-    record.patch_b = region.patch_b;
-    for (const auto v : region.nodes)
-      record.faces.push_back (faces[v]);
-    fuzzy_regions_.push_back (std::move (record));
+      mesh_decomp::minCutBoundary (sub.graph, capacity, region.nodes, terminal, side);
+      for (const auto v : rim)
+        terminal[v] = 0;
+      bool touches_a = false, touches_b = false;
+      for (const auto v : rim)
+        (crisp[v] == region.patch_a ? touches_a : touches_b) = true;
+      if (touches_a && touches_b)
+        for (std::size_t i = 0; i < region.nodes.size (); ++i)
+          labels[region.nodes[i]] = side[i] ? region.patch_a : region.patch_b;
+      FuzzyRegionRecord record;
+      record.node = node_id;
+      record.patch_a = region.patch_a;
+      record.patch_b = region.patch_b;
+      for (const auto v : region.nodes)
+        record.faces.push_back (faces[v]);
+      records.push_back (std::move (record));
+    }
+
+    std::vector<double> patch_weight (k, 0.0);
+    for (std::size_t i = 0; i < n; ++i)
+      patch_weight[labels[i]] += weight[i];
+    // A representative whose patch is a crumb (a spike, a thin fin: far away by angular
+    // distance but no part) is lost to the clean-up below and the split with it; pick the
+    // representatives again without those faces.
+    if (attempt >= crumb_retries_)
+      break;
+    bool crumb = false;
+    for (int i = 1; i < k; ++i)
+      crumb = crumb || patch_weight[i] < min_patch_weight;
+    if (!crumb)
+      break;
+    excluded.resize (n, 0);
+    for (std::size_t i = 0; i < n; ++i)
+      if (labels[i] > 0 && patch_weight[labels[i]] < min_patch_weight)
+        excluded[i] = 1;
   }
+  fuzzy_regions_.insert (fuzzy_regions_.end (), std::make_move_iterator (records.begin ()),
+                         std::make_move_iterator (records.end ()));
 
   mesh_decomp::enforceConnectedPatches (sub.graph, weight, labels);
-  const double area_scale = total_weight == static_cast<double> (n) && !(geometry_->areas[faces[0]] > 0.0)
-                                ? total_weight : current_component_area_;
-  mesh_decomp::mergeSmallPatches (sub.graph, weight, min_patch_area_ * area_scale, labels);
+  mesh_decomp::mergeSmallPatches (sub.graph, weight, min_patch_weight, labels);
   // The top-level split is kept as found: undoing its non-concave cuts loses more (large
   // limbs on smooth joints) than it saves; below it, such cuts are mostly slices of one part.
   if (automatic && !is_root && min_boundary_concavity_ > 0.0)
@@ -411,7 +451,6 @@ FuzzyCutDecomposition::splitNode (pcl::index_t node_id, int forced_k, double roo
     mesh_decomp::starShapedMerge (sub.graph, angle, centre, labels);
   }
   const int patches = mesh_decomp::compactPatchLabels (labels);
-  dijkstra_runs_ += cache.runs () - runs_before;
   if (patches < 2)
     return;
   children.assign (patches, {});

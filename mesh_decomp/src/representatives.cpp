@@ -73,7 +73,8 @@ weightedDistanceSum (DistanceCache& cache, const std::vector<double>& weight, pc
 
 void
 farthestRepresentatives (DistanceCache& cache, pcl::index_t first, int count,
-                         std::vector<pcl::index_t>& reps, std::vector<double>& gap)
+                         std::vector<pcl::index_t>& reps, std::vector<double>& gap,
+                         const std::vector<char>* excluded)
 {
   reps.clear ();
   gap.clear ();
@@ -94,7 +95,9 @@ farthestRepresentatives (DistanceCache& cache, pcl::index_t first, int count,
     next = -1;
     next_gap = 0.0;
     for (const auto v : cache.from (first).order)
-      if (nearest[v] > next_gap || (nearest[v] == next_gap && next >= 0 && v < next))
+      if (excluded && (*excluded)[v])
+        continue;
+      else if (nearest[v] > next_gap || (nearest[v] == next_gap && next >= 0 && v < next))
       {
         next_gap = nearest[v];
         next = v;
@@ -105,7 +108,7 @@ farthestRepresentatives (DistanceCache& cache, pcl::index_t first, int count,
 }
 
 int
-selectPatchCount (const std::vector<double>& gap, int max_k)
+selectPatchCount (const std::vector<double>& gap, int max_k, double exponent)
 {
   // G(k) = gap[k - 1]; a missing G(k + 1) counts as 0 (no further representative exists).
   int best = 1;
@@ -113,7 +116,9 @@ selectPatchCount (const std::vector<double>& gap, int max_k)
   for (int k = 2; k <= max_k && k <= static_cast<int> (gap.size ()); ++k)
   {
     const double next = k < static_cast<int> (gap.size ()) ? gap[k] : 0.0;
-    const double drop = gap[k - 1] - next;
+    double drop = gap[k - 1] - next;
+    if (exponent != 0.0)
+      drop = gap[k - 1] > 0.0 ? drop / std::pow (gap[k - 1], exponent) : 0.0;
     if (drop > best_drop)
     {
       best_drop = drop;

@@ -193,6 +193,49 @@ TEST (Representatives, StarHasFourArmsAndACentre)
   EXPECT_EQ (rep_parts.size (), 5u) << "one representative in each arm and in the centre";
 }
 
+TEST (Representatives, RelativeGapDropLooksPastTheFirstGap)
+{
+  // One far part, then three of a size, then nothing: the paper's largest drop is the first
+  // one (k = 2), the largest relative drop the one after the three (k = 5).
+  const std::vector<double> gap{0.0, 10.0, 4.0, 3.9, 3.8, 0.5, 0.45};
+  EXPECT_EQ (pcl::mesh_decomp::selectPatchCount (gap, 6, 0.0), 2);
+  EXPECT_EQ (pcl::mesh_decomp::selectPatchCount (gap, 6, 1.0), 5);
+}
+
+TEST (FuzzyCutDecomposition, RelativeGapDropOnAStarWithOneLongArm)
+{
+  TriangleMesh mesh;
+  std::vector<int> truth;
+  if (!loadSample ("star", mesh, truth))
+    GTEST_SKIP () << "samples/star.off not available";
+  // Stretch the +x arm to 2.5 times its length (the body has radius 0.45, no other part
+  // reaches x > 0.45): its tip is then far beyond the three others.
+  for (auto& v : mesh.vertices)
+    if (v.x () > 0.45)
+      v.x () = 0.45 + 2.5 * (v.x () - 0.45);
+  pcl::FuzzyCutDecomposition d;
+  d.setInputMesh (std::make_shared<const TriangleMesh> (mesh));
+  d.setMaxDepth (1);
+  d.setLeafMergeConcavity (0.0);
+  std::vector<pcl::PointIndices> parts;
+  // The paper's rule: G falls most after the long arm, so the top split has two patches.
+  d.setGapDropExponent (0.0);
+  ASSERT_TRUE (d.segment (parts));
+  EXPECT_EQ (parts.size (), 2u);
+  // The relative rule sees that G stays level over the three short arms and falls after
+  // them: the body and every arm get parts of their own (measured: k = 6, the long arm
+  // in two).
+  d.setGapDropExponent (1.0);
+  ASSERT_TRUE (d.segment (parts));
+  EXPECT_GE (parts.size (), 5u);
+  EXPECT_LE (parts.size (), 6u);
+  const auto majority = majorityLabels (truth, d.getFaceLabels ());
+  std::set<int> distinct;
+  for (const auto& m : majority)
+    distinct.insert (m.second);
+  EXPECT_EQ (distinct.size (), 5u);
+}
+
 TEST (Representatives, GraphMedianOfAPathIsItsMiddle)
 {
   std::vector<pcl::decomp::WeightedArc> arcs;
@@ -383,6 +426,50 @@ TEST (FuzzyCutDecomposition, HierarchyPartitionsEveryLevel)
     for (const auto f : region.faces)
       EXPECT_TRUE (std::binary_search (node.faces.begin (), node.faces.end (), f));
   }
+}
+
+// The dumbbell with a thin spike pulled out of the far end of one ball: the spike's
+// concave base makes its tip the face farthest from the centre, a representative lands
+// there and gets a crumb that the clean-up merges back.
+TriangleMesh
+spikedDumbbell (const TriangleMesh& dumbbell)
+{
+  TriangleMesh mesh = dumbbell;
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero ();
+  for (const auto& v : mesh.vertices)
+    centre += v;
+  centre /= static_cast<double> (mesh.numVertices ());
+  std::size_t tip = 0;
+  for (std::size_t v = 1; v < mesh.numVertices (); ++v)
+    if ((mesh.vertices[v] - centre).squaredNorm () > (mesh.vertices[tip] - centre).squaredNorm ())
+      tip = v;
+  const Eigen::Vector3d out = (mesh.vertices[tip] - centre).normalized ();
+  mesh.vertices[tip] += 0.1 * (mesh.vertices[tip] - centre).norm () * out;
+  return mesh;
+}
+
+TEST (FuzzyCutDecomposition, CrumbRepresentativeIsPickedAgain)
+{
+  TriangleMesh dumbbell;
+  std::vector<int> truth;
+  if (!loadSample ("dumbbell", dumbbell, truth))
+    GTEST_SKIP () << "samples/dumbbell.off not available";
+  const TriangleMesh mesh = spikedDumbbell (dumbbell);
+  pcl::FuzzyCutDecomposition d;
+  d.setInputMesh (std::make_shared<const TriangleMesh> (mesh));
+  d.setNumberOfParts (3);
+  std::vector<pcl::PointIndices> parts;
+  // The paper's picks: one representative sits on the spike, its patch is merged away and
+  // the three parts are not the balls and the bar.
+  d.setCrumbRetries (0);
+  ASSERT_TRUE (d.segment (parts));
+  const double without = randIndex (truth, d.getFaceLabels ());
+  EXPECT_LT (without, 0.9);
+  // Picked again without the spike: the two balls and the bar, as on the plain dumbbell.
+  d.setCrumbRetries (2);
+  ASSERT_TRUE (d.segment (parts));
+  EXPECT_EQ (parts.size (), 3u);
+  EXPECT_GT (randIndex (truth, d.getFaceLabels ()), 0.95);
 }
 
 TEST (FuzzyCutDecomposition, ComponentsAreDecomposedSeparately)

@@ -66,15 +66,23 @@ weightedDistanceSum (DistanceCache& cache, const std::vector<double>& weight, pc
   * \param[out] reps count representatives (fewer when the graph has fewer reachable nodes)
   * \param[out] gap gap[i] = minimum distance of reps[i] to reps[0 .. i) (gap[0] = 0); G(k) of
   *   the paper is gap[k - 1]
+  * \param[in] excluded when non-null, nodes v with (*excluded)[v] != 0 are never picked after
+  *   the first (they still count for the distances): faces that an earlier attempt showed to
+  *   be a crumb, such as a spike whose angular distance makes it the farthest face
   * O(count n log n). Ties go to the lowest node index. */
 void
 farthestRepresentatives (DistanceCache& cache, pcl::index_t first, int count,
-                         std::vector<pcl::index_t>& reps, std::vector<double>& gap);
+                         std::vector<pcl::index_t>& reps, std::vector<double>& gap,
+                         const std::vector<char>* excluded = nullptr);
 
 /** \brief The number of patches where G drops most: the k in [2, max_k] maximising
-  * G(k) - G(k + 1), with G(k) = gap[k - 1]. Returns 1 when fewer than two gaps exist. O(max_k). */
+  * (G(k) - G(k + 1)) / G(k)^exponent, with G(k) = gap[k - 1]. exponent 0 is the paper's
+  * largest drop; 1 the largest drop relative to the gap it falls from, so that a later drop
+  * between parts of one size is not drowned by the first, largest gap (the distance to the
+  * farthest face); values between weigh the two. Returns 1 when fewer than two gaps exist.
+  * O(max_k). */
 int
-selectPatchCount (const std::vector<double>& gap, int max_k);
+selectPatchCount (const std::vector<double>& gap, int max_k, double exponent = 0.0);
 
 } // namespace mesh_decomp
 } // namespace pcl

@@ -30,7 +30,9 @@ class DualGraphDistance;
   * 1. distances on the face dual graph, delta Geod / avg + (1 - delta) Ang_Dist / avg with
   *    Ang_Dist = eta (1 - cos alpha), eta = 1 on concave arcs (DualGraphDistance, O(m));
   * 2. representatives: the geodesic centre, then farthest-point picks; k where G(k) drops
-  *    most, bounded by the maximum k (representatives.h; O(k_max n log n));
+  *    most (absolutely as in the paper, or relative to G(k): setGapDropExponent), bounded by
+  *    the maximum k (representatives.h; O(k_max n log n)); beyond the paper, picks that end
+  *    up with a crumb are made again without its faces (setCrumbRetries);
   * 3. fuzzy clustering: inverse-distance probabilities and representatives moved to the
   *    medians of their patches until they settle (fuzzy_clustering.h; O(iterations k n log n));
   *    for two patches the paper's average-distance variant of a_f and b_f;
@@ -47,7 +49,8 @@ class DualGraphDistance;
   *
   * Cost: no distance table is ever built. Every distance comes from a cached single-source
   * Dijkstra run on the patch's own dual subgraph, about k_max + 4 (iterations + 1) k runs per
-  * split, each O(n log n); the whole hierarchy costs a few such sweeps per level. Memory is
+  * split (times at most 1 + crumb retries when representatives land on crumbs), each
+  * O(n log n); the whole hierarchy costs a few such sweeps per level. Memory is
   * O(m) for the graphs plus O(n) per cached source of the patch being split.
   *
   * Large meshes (section 5 of the paper, setSimplificationTarget): decompose a quadric-
@@ -115,6 +118,12 @@ public:
   /** \brief Largest k considered by the automatic choice, >= 2. Default 8. */
   void setMaxPatchesPerLevel (int k) { max_k_ = k; }
   int getMaxPatchesPerLevel () const { return max_k_; }
+
+  /** \brief How the automatic k is read from G(k): where (G(k) - G(k + 1)) / G(k)^exponent
+    * is largest, exponent in [0, 1]; 0 is the paper's largest drop, 1 the largest relative
+    * drop (pcl::mesh_decomp::selectPatchCount). Default 0. */
+  void setGapDropExponent (double exponent) { gap_drop_exponent_ = exponent; }
+  double getGapDropExponent () const { return gap_drop_exponent_; }
 
   /** \brief Bound on the fuzzy-clustering iterations, >= 0. Default 4. */
   void setMaxIterations (int n) { max_iterations_ = n; }
@@ -202,6 +211,15 @@ public:
     * neighbour (the crumbs that the Rand Index hardly sees). Default 0.01. */
   void setMinPatchArea (double fraction) { min_patch_area_ = fraction; }
   double getMinPatchArea () const { return min_patch_area_; }
+
+  /** \brief Beyond the paper: when a representative of a split ends up with a crumb (its
+    * patch after the minimum cuts is below the minimum patch area, e.g. a spike of a few
+    * faces that the angular distance makes the farthest face), its faces are excluded and the
+    * representatives and k are chosen again, up to this many times; otherwise the clean-up
+    * merges the crumb back and the split loses a part or fails. 0 is the paper's behaviour.
+    * Default 2. */
+  void setCrumbRetries (int n) { crumb_retries_ = n; }
+  int getCrumbRetries () const { return crumb_retries_; }
 
   /** \brief Patches with fewer faces are not split. Default 40. */
   void setMinPatchFaces (int n) { min_patch_faces_ = n; }
@@ -299,6 +317,8 @@ private:
   bool hard_update_ = true;
   double min_patch_area_ = 0.01;
   int min_patch_faces_ = 40;
+  int crumb_retries_ = 2;
+  double gap_drop_exponent_ = 0.0;
 
   int simplification_target_ = 15000;
   int simplification_threshold_ = 0;
