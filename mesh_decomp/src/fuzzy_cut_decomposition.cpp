@@ -356,6 +356,15 @@ FuzzyCutDecomposition::splitNode (pcl::index_t node_id, int forced_k, double roo
   // Faces of crumb patches of earlier attempts: no representative is picked there again.
   std::vector<char> excluded;
   int k = 0;
+  struct Attempt
+  {
+    int whole = -1; ///< patches that are not crumbs
+    int k = 0;
+    double gap = 0.0;
+    std::vector<pcl::index_t> reps;
+    std::vector<int> labels;
+    std::vector<FuzzyRegionRecord> records;
+  } kept;
   for (int attempt = 0;; ++attempt)
   {
     mesh_decomp::farthestRepresentatives (cache, centre, k_max + 1, reps, gaps,
@@ -363,11 +372,19 @@ FuzzyCutDecomposition::splitNode (pcl::index_t node_id, int forced_k, double roo
     gap = gaps.size () > 1 ? gaps[1] : 0.0;
     if (automatic && !is_root &&
         (avg_distance < min_avg_distance_ * root_avg_distance || gap < min_rep_distance_ * root_gap))
-      return;
+    {
+      if (attempt == 0)
+        return;
+      break;
+    }
     k = automatic ? mesh_decomp::selectPatchCount (gaps, max_k_, gap_drop_exponent_)
                   : std::min<int> (forced_k, static_cast<int> (reps.size ()));
     if (k < 2)
-      return;
+    {
+      if (attempt == 0)
+        return;
+      break;
+    }
     reps.resize (k);
 
     mesh_decomp::PatchProbabilities prob;
@@ -419,22 +436,34 @@ FuzzyCutDecomposition::splitNode (pcl::index_t node_id, int forced_k, double roo
     for (std::size_t i = 0; i < n; ++i)
       patch_weight[labels[i]] += weight[i];
     // A representative whose patch is a crumb (a spike, a thin fin: far away by angular
-    // distance but no part) is lost to the clean-up below and the split with it; pick the
-    // representatives again without those faces.
-    if (attempt >= crumb_retries_)
-      break;
-    bool crumb = false;
-    for (int i = 1; i < k; ++i)
-      crumb = crumb || patch_weight[i] < min_patch_weight;
-    if (!crumb)
+    // distance but no part) is lost to the clean-up below, and the split with it when no
+    // two patches are left; pick the representatives again without those faces, and keep
+    // the attempt with the most patches that are not crumbs (the first on a tie).
+    int whole = 0;
+    for (int i = 0; i < k; ++i)
+      whole += patch_weight[i] >= min_patch_weight;
+    if (whole > kept.whole)
+    {
+      kept.whole = whole;
+      kept.k = k;
+      kept.gap = gap;
+      kept.reps = reps;
+      kept.labels = labels;
+      kept.records = std::move (records);
+    }
+    if (attempt >= crumb_retries_ || whole == k)
       break;
     excluded.resize (n, 0);
     for (std::size_t i = 0; i < n; ++i)
       if (labels[i] > 0 && patch_weight[labels[i]] < min_patch_weight)
         excluded[i] = 1;
   }
-  fuzzy_regions_.insert (fuzzy_regions_.end (), std::make_move_iterator (records.begin ()),
-                         std::make_move_iterator (records.end ()));
+  k = kept.k;
+  gap = kept.gap;
+  reps = std::move (kept.reps);
+  labels = std::move (kept.labels);
+  fuzzy_regions_.insert (fuzzy_regions_.end (), std::make_move_iterator (kept.records.begin ()),
+                         std::make_move_iterator (kept.records.end ()));
 
   mesh_decomp::enforceConnectedPatches (sub.graph, weight, labels);
   mesh_decomp::mergeSmallPatches (sub.graph, weight, min_patch_weight, labels);

@@ -470,6 +470,13 @@ TEST (FuzzyCutDecomposition, CrumbRepresentativeIsPickedAgain)
   ASSERT_TRUE (d.segment (parts));
   EXPECT_EQ (parts.size (), 3u);
   EXPECT_GT (randIndex (truth, d.getFaceLabels ()), 0.95);
+  // Without a crumb nothing is picked again: the plain dumbbell comes out the same.
+  d.setInputMesh (std::make_shared<const TriangleMesh> (dumbbell));
+  ASSERT_TRUE (d.segment (parts));
+  const auto with_retries = d.getFaceLabels ();
+  d.setCrumbRetries (0);
+  ASSERT_TRUE (d.segment (parts));
+  EXPECT_EQ (d.getFaceLabels (), with_retries);
 }
 
 TEST (FuzzyCutDecomposition, ComponentsAreDecomposedSeparately)

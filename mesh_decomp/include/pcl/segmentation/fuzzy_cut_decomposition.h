@@ -302,12 +302,12 @@ private:
   double eta_convex_ = 0.1;
   double epsilon_ = 0.2;
   int k_ = -1;
-  int max_k_ = 8;
+  int max_k_ = 6;
   int max_iterations_ = 4;
   int average_samples_ = 3;
-  int max_depth_ = 3;
+  int max_depth_ = 5;
   double min_rep_distance_ = 0.15;
-  double min_avg_distance_ = 0.1;
+  double min_avg_distance_ = 0.3;
   double min_dihedral_spread_ = 0.2;
   double min_boundary_concavity_ = 2.0;
   double leaf_merge_concavity_ = 3.0;
@@ -318,7 +318,7 @@ private:
   double min_patch_area_ = 0.01;
   int min_patch_faces_ = 40;
   int crumb_retries_ = 2;
-  double gap_drop_exponent_ = 0.0;
+  double gap_drop_exponent_ = 1.0;
 
   int simplification_target_ = 15000;
   int simplification_threshold_ = 0;
