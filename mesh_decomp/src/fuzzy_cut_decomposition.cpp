@@ -155,7 +155,8 @@ FuzzyCutDecomposition::segment (std::vector<pcl::PointIndices>& parts)
       !checkParameter (min_patch_area_ >= 0.0 && min_patch_area_ < 1.0, "minimum patch area must be in [0, 1)") ||
       !checkParameter (min_patch_faces_ >= 1, "minimum patch faces must be >= 1") ||
       !checkParameter (crumb_retries_ >= 0, "crumb retries must be >= 0") ||
-      !checkParameter (gap_drop_exponent_ >= 0.0 && gap_drop_exponent_ <= 1.0, "gap drop exponent must be in [0, 1]") ||
+      !checkParameter (gap_drop_exponent_ >= 0.0 && gap_drop_exponent_ <= 1.0,
+                       "gap drop exponent must be in [0, 1]") ||
       !checkParameter (simplification_target_ == 0 || simplification_target_ >= 100,
                        "simplification target must be 0 or >= 100") ||
       !checkParameter (simplification_threshold_ >= 0, "simplification threshold must be >= 0") ||

@@ -115,13 +115,19 @@ public:
   void setNumberOfParts (int k) { k_ = k; }
   int getNumberOfParts () const { return k_; }
 
-  /** \brief Largest k considered by the automatic choice, >= 2. Default 8. */
+  /** \brief Largest k considered by the automatic choice, >= 2. Default 6 (dev split, 1-RI
+    * with the other defaults: 8 gives 0.151, 7 0.153, 6 0.150; with the paper's drop and
+    * depth 3, 5 gave 0.186 against 0.171 for 8). */
   void setMaxPatchesPerLevel (int k) { max_k_ = k; }
   int getMaxPatchesPerLevel () const { return max_k_; }
 
   /** \brief How the automatic k is read from G(k): where (G(k) - G(k + 1)) / G(k)^exponent
     * is largest, exponent in [0, 1]; 0 is the paper's largest drop, 1 the largest relative
-    * drop (pcl::mesh_decomp::selectPatchCount). Default 0. */
+    * drop (pcl::mesh_decomp::selectPatchCount). The first gap, G(2), is the distance to the
+    * farthest face and dwarfs the others, so the paper's rule takes k = 2 almost everywhere
+    * (a chair as seat and back, the legs left to deeper levels that the stopping rules may
+    * not reach). Default 1 (dev split, 1-RI with the other defaults: 0 gives 0.160 with 8.2
+    * parts per model, 0.75 0.153 with 8.6, 1 0.150 with 9.0). */
   void setGapDropExponent (double exponent) { gap_drop_exponent_ = exponent; }
   double getGapDropExponent () const { return gap_drop_exponent_; }
 
@@ -142,7 +148,9 @@ public:
   void setAverageDistanceSamples (int n) { average_samples_ = n; }
   int getAverageDistanceSamples () const { return average_samples_; }
 
-  /** \brief Largest depth of the tree (1: one split of each component). Default 3. */
+  /** \brief Largest depth of the tree (1: one split of each component). Default 5 (dev
+    * split, 1-RI with the other defaults: 3 gives 0.163 with 7.8 parts per model, 5 0.150
+    * with 9.0; the stopping rules end most branches before). */
   void setMaxDepth (int depth) { max_depth_ = depth; }
   int getMaxDepth () const { return max_depth_; }
 
@@ -152,7 +160,9 @@ public:
   double getMinRepresentativeDistance () const { return min_rep_distance_; }
 
   /** \brief Stop when a patch's mean distance from its centre is below this fraction of its
-    * component's (dimensionless, [0, 1]). Default 0.1. */
+    * component's (dimensionless, [0, 1]). Default 0.3 (dev split, 1-RI with the other
+    * defaults: 0.1 gives 0.150 with 11.0 parts per model, 0.25 0.151 with 10.0, 0.3 0.150
+    * with 9.0, 0.35 0.153 with 8.2). */
   void setMinAverageDistance (double ratio) { min_avg_distance_ = ratio; }
   double getMinAverageDistance () const { return min_avg_distance_; }
 
@@ -216,8 +226,11 @@ public:
     * patch after the minimum cuts is below the minimum patch area, e.g. a spike of a few
     * faces that the angular distance makes the farthest face), its faces are excluded and the
     * representatives and k are chosen again, up to this many times; otherwise the clean-up
-    * merges the crumb back and the split loses a part or fails. 0 is the paper's behaviour.
-    * Default 2. */
+    * merges the crumb back and the split loses a part or fails. Of the attempts, the one
+    * with the most patches that are not crumbs is kept (the first on a tie), so a split
+    * whose crumbs cost nothing stays as it was. 0 is the paper's behaviour. Default 2 (dev
+    * split, 1-RI with the other defaults: 0 gives 0.155, 2 0.150; teddy 163, whose top split
+    * had a representative on a two-face spike: 0.384 without, 0.118 with). */
   void setCrumbRetries (int n) { crumb_retries_ = n; }
   int getCrumbRetries () const { return crumb_retries_; }
 
