@@ -25,6 +25,9 @@ printOptions ()
   print_info ("  --eta E                 angular factor of convex edges, (0,1] (default %g)\n", d.getConvexEta ());
   print_info ("  --epsilon E             fuzzy-region half width, [0,0.5) (default %g)\n", d.getEpsilon ());
   print_info ("  --max-k N               largest automatic k per split (default %d)\n", d.getMaxPatchesPerLevel ());
+  print_info ("  --gap-exponent X        automatic k where (G(k) - G(k+1)) / G(k)^X is largest;\n"
+              "                          0: the paper's largest drop, 1: relative (default %g)\n",
+              d.getGapDropExponent ());
   print_info ("  --iterations N          fuzzy-clustering iteration bound (default %d)\n", d.getMaxIterations ());
   print_info ("  --avg-samples N         samples for binary average distances (default %d)\n",
               d.getAverageDistanceSamples ());
@@ -43,10 +46,17 @@ printOptions ()
               "                          automatic k only; 0: off, the paper (default %g)\n", d.getLeafMergeConcavity ());
   print_info ("  --leaf-merge-protrusion P  but keep a boundary whose length / sqrt (smaller\n"
               "                          leaf area) is below P; 0 off (default %g)\n", d.getLeafMergeProtrusion ());
+  print_info ("  --leaf-merge-weak-protrusion W  salience trade-off: the protrusion threshold\n"
+              "                          grows from W on a boundary with no concavity to P at\n"
+              "                          concavity C; < 0 off, a flat P (default %g)\n", d.getLeafMergeWeakProtrusion ());
+  print_info ("  --leaf-merge-rings R    boundary concavity also over the smoothed normals of R\n"
+              "                          face rings on either side; 0 off (default %d)\n", d.getLeafMergeRings ());
   print_info ("  --no-split-components   paper's behaviour: a component whose top split comes out\n"
               "                          whole stays one part (default: split with k = 2, 3, 4)\n");
   print_info ("  --soft-update           paper's probability-weighted representative update\n"
               "                          (default: hard, median of the faces each one wins)\n");
+  print_info ("  --crumb-retries N       beyond the paper: re-pick representatives that got a crumb,\n"
+              "                          up to N times; 0: the paper (default %d)\n", d.getCrumbRetries ());
   print_info ("  --min-area F            merge parts below F x component area (default %g)\n", d.getMinPatchArea ());
   print_info ("  --min-faces N           do not split patches with fewer faces (default %d)\n",
               d.getMinPatchFaces ());
@@ -94,8 +104,16 @@ run (int argc, char** argv, const std::shared_ptr<const pcl::mesh_decomp::Triang
   double leaf_merge = d.getLeafMergeConcavity (), leaf_protrusion = d.getLeafMergeProtrusion ();
   pcl::console::parse_argument (argc, argv, "--leaf-merge", leaf_merge);
   pcl::console::parse_argument (argc, argv, "--leaf-merge-protrusion", leaf_protrusion);
+  double leaf_weak_protrusion = d.getLeafMergeWeakProtrusion ();
+  pcl::console::parse_argument (argc, argv, "--leaf-merge-weak-protrusion", leaf_weak_protrusion);
 
   pcl::console::parse_argument (argc, argv, "--min-faces", faces);
+  int crumb_retries = d.getCrumbRetries ();
+  pcl::console::parse_argument (argc, argv, "--crumb-retries", crumb_retries);
+  d.setCrumbRetries (crumb_retries);
+  double gap_exponent = d.getGapDropExponent ();
+  pcl::console::parse_argument (argc, argv, "--gap-exponent", gap_exponent);
+  d.setGapDropExponent (gap_exponent);
   pcl::console::parse_argument (argc, argv, "--level", level);
   d.setDelta (delta);
   d.setConvexEta (eta);
@@ -113,6 +131,10 @@ run (int argc, char** argv, const std::shared_ptr<const pcl::mesh_decomp::Triang
   d.setMinPatchArea (area);
   d.setLeafMergeConcavity (leaf_merge);
   d.setLeafMergeProtrusion (leaf_protrusion);
+  d.setLeafMergeWeakProtrusion (leaf_weak_protrusion);
+  int leaf_rings = d.getLeafMergeRings ();
+  pcl::console::parse_argument (argc, argv, "--leaf-merge-rings", leaf_rings);
+  d.setLeafMergeRings (leaf_rings);
   if (pcl::console::find_switch (argc, argv, "--no-split-components"))
     d.setSplitComponents (false);
   d.setHardRepresentativeUpdate (!pcl::console::find_switch (argc, argv, "--soft-update"));

@@ -28,6 +28,13 @@ namespace mesh_decomp
   * statistics of a merged patch are the sums of its members', so the order is re-evaluated
   * after every merge (union-find over patches). min_protrusion = 0 never protects.
   *
+  * Salience trade-off (weak_protrusion >= 0): the protection threshold grows linearly with
+  * the boundary's concavity, from weak_protrusion at S = 0 to min_protrusion at S =
+  * min_strength. A boundary on smooth or convex surface (a cup's wall cut off its bottom, a
+  * table top sliced along its rim) then needs a much narrower neck to stand than one on a
+  * shallow crease, as part salience weighs both the boundary's strength and the part's
+  * protrusion. weak_protrusion < 0: a flat threshold min_protrusion (the rule without it).
+  *
   * \param[in] graph face dual graph (both arc directions present)
   * \param[in] strength per arc, in arc order
   * \param[in] length per arc: length of the shared mesh edge
@@ -37,6 +44,7 @@ namespace mesh_decomp
   * \param[in] min_patches no merge leaves a connected component with fewer patches (>= 1)
   * \param[in,out] labels one patch label per node (>= 0); merged patches take the label of
   *   one of their members
+  * \param[in] weak_protrusion protection threshold of a boundary with no concavity; < 0 off
   * \return the number of merges
   *
   * O(m) to gather the boundaries, then O(p^2) per merge on the p patches.
@@ -45,7 +53,7 @@ int
 mergeWeakLeafBoundaries (const pcl::decomp::CsrGraph& graph, const std::vector<double>& strength,
                          const std::vector<double>& length, const std::vector<double>& area,
                          double min_strength, double min_protrusion, int min_patches,
-                         std::vector<int>& labels);
+                         std::vector<int>& labels, double weak_protrusion = -1.0);
 
 /** \brief Per dual arc, the boundary strength and length used by mergeWeakLeafBoundaries:
   * Ang_Dist / avg(Ang_Dist) on concave arcs and 0 on convex ones (cuts along or across
@@ -55,6 +63,33 @@ void
 leafBoundaryWeights (const TriangleMesh& mesh, const MeshTopology& topology, const DualGraph& dual,
                      const DualGraphDistance& distance, std::vector<double>& strength,
                      std::vector<double>& length);
+
+/** \brief Wide boundary concavity: raise the strength of each arc between two patches to the
+  * concavity of the surface across the boundary, seen over several face rings.
+  *
+  * For each face on a patch boundary, the area-weighted mean normal and centroid of the faces
+  * of its own patch within `rings` dual steps (breadth first inside the patch). An arc (f, g)
+  * between patches gets max (strength, (1 - cos theta) / avg_ang) when these two smoothed
+  * faces are concave to each other ((n_f - n_g) . (c_g - c_f) > 0, the test of DualGraph),
+  * theta the angle between their normals. The neighbourhoods are taken whole, not projected
+  * across the boundary: on a tube, offsets along the cut add the tube's convex roundness
+  * (a projected variant scored worse on the benchmark, 0.164 against 0.158). A wide smooth valley, whose bend is spread over
+  * many small dihedral angles, and a crease the cut misses by a face or two then read as
+  * concave; noise (concave and convex arcs alternating) averages out of the normals.
+  * Other arcs are left as they are. rings = 0 changes nothing.
+  *
+  * \param[in] graph face dual graph (both arc directions present)
+  * \param[in] geometry face normals, centroids and areas
+  * \param[in] avg_ang the mesh's mean Ang_Dist (DualGraphDistance::averageAngularDistance)
+  * \param[in] labels one patch label per face
+  * \param[in] rings neighbourhood size in dual steps (>= 0)
+  * \param[in,out] strength per arc, in arc order (leafBoundaryWeights)
+  *
+  * O(boundary faces x neighbourhood size).
+  */
+void
+wideBoundaryConcavity (const pcl::decomp::CsrGraph& graph, const FaceGeometry& geometry, double avg_ang,
+                       const std::vector<int>& labels, int rings, std::vector<double>& strength);
 
 /** \brief Rebuild a hierarchy after merging some of its leaves.
   *

@@ -30,7 +30,9 @@ class DualGraphDistance;
   * 1. distances on the face dual graph, delta Geod / avg + (1 - delta) Ang_Dist / avg with
   *    Ang_Dist = eta (1 - cos alpha), eta = 1 on concave arcs (DualGraphDistance, O(m));
   * 2. representatives: the geodesic centre, then farthest-point picks; k where G(k) drops
-  *    most, bounded by the maximum k (representatives.h; O(k_max n log n));
+  *    most (absolutely as in the paper, or relative to G(k): setGapDropExponent), bounded by
+  *    the maximum k (representatives.h; O(k_max n log n)); beyond the paper, picks that end
+  *    up with a crumb are made again without its faces (setCrumbRetries);
   * 3. fuzzy clustering: inverse-distance probabilities and representatives moved to the
   *    medians of their patches until they settle (fuzzy_clustering.h; O(iterations k n log n));
   *    for two patches the paper's average-distance variant of a_f and b_f;
@@ -43,11 +45,14 @@ class DualGraphDistance;
   *    tree (DecompositionHierarchy) whose leaves are the decomposition;
   * 8. beyond the paper, both switchable: a component whose top split comes out whole is split
   *    with a given k (setSplitComponents), and leaves whose common boundary is not a concave
-  *    crease are merged (setLeafMergeConcavity, leaf_merging.h, O(m + p^3) on p leaves).
+  *    crease are merged (setLeafMergeConcavity, leaf_merging.h, O(m + p^3) on p leaves),
+  *    the concavity seen over several face rings (setLeafMergeRings) and a weaker boundary
+  *    needing a narrower neck to be kept as a protrusion (setLeafMergeWeakProtrusion).
   *
   * Cost: no distance table is ever built. Every distance comes from a cached single-source
   * Dijkstra run on the patch's own dual subgraph, about k_max + 4 (iterations + 1) k runs per
-  * split, each O(n log n); the whole hierarchy costs a few such sweeps per level. Memory is
+  * split (times at most 1 + crumb retries when representatives land on crumbs), each
+  * O(n log n); the whole hierarchy costs a few such sweeps per level. Memory is
   * O(m) for the graphs plus O(n) per cached source of the patch being split.
   *
   * Large meshes (section 5 of the paper, setSimplificationTarget): decompose a quadric-
@@ -112,9 +117,21 @@ public:
   void setNumberOfParts (int k) { k_ = k; }
   int getNumberOfParts () const { return k_; }
 
-  /** \brief Largest k considered by the automatic choice, >= 2. Default 8. */
+  /** \brief Largest k considered by the automatic choice, >= 2. Default 6 (dev split, 1-RI
+    * with the other defaults: 8 gives 0.151, 7 0.153, 6 0.150; with the paper's drop and
+    * depth 3, 5 gave 0.186 against 0.171 for 8). */
   void setMaxPatchesPerLevel (int k) { max_k_ = k; }
   int getMaxPatchesPerLevel () const { return max_k_; }
+
+  /** \brief How the automatic k is read from G(k): where (G(k) - G(k + 1)) / G(k)^exponent
+    * is largest, exponent in [0, 1]; 0 is the paper's largest drop, 1 the largest relative
+    * drop (pcl::mesh_decomp::selectPatchCount). The first gap, G(2), is the distance to the
+    * farthest face and dwarfs the others, so the paper's rule takes k = 2 almost everywhere
+    * (a chair as seat and back, the legs left to deeper levels that the stopping rules may
+    * not reach). Default 1 (dev split, 1-RI with the other defaults: 0 gives 0.160 with 8.2
+    * parts per model, 0.75 0.153 with 8.6, 1 0.150 with 9.0). */
+  void setGapDropExponent (double exponent) { gap_drop_exponent_ = exponent; }
+  double getGapDropExponent () const { return gap_drop_exponent_; }
 
   /** \brief Bound on the fuzzy-clustering iterations, >= 0. Default 4. */
   void setMaxIterations (int n) { max_iterations_ = n; }
@@ -133,7 +150,9 @@ public:
   void setAverageDistanceSamples (int n) { average_samples_ = n; }
   int getAverageDistanceSamples () const { return average_samples_; }
 
-  /** \brief Largest depth of the tree (1: one split of each component). Default 3. */
+  /** \brief Largest depth of the tree (1: one split of each component). Default 5 (dev
+    * split, 1-RI with the other defaults: 3 gives 0.163 with 7.8 parts per model, 5 0.150
+    * with 9.0; the stopping rules end most branches before). */
   void setMaxDepth (int depth) { max_depth_ = depth; }
   int getMaxDepth () const { return max_depth_; }
 
@@ -143,7 +162,9 @@ public:
   double getMinRepresentativeDistance () const { return min_rep_distance_; }
 
   /** \brief Stop when a patch's mean distance from its centre is below this fraction of its
-    * component's (dimensionless, [0, 1]). Default 0.1. */
+    * component's (dimensionless, [0, 1]). Default 0.3 (dev split, 1-RI with the other
+    * defaults: 0.1 gives 0.150 with 11.0 parts per model, 0.25 0.151 with 10.0, 0.3 0.150
+    * with 9.0, 0.35 0.153 with 8.2). */
   void setMinAverageDistance (double ratio) { min_avg_distance_ = ratio; }
   double getMinAverageDistance () const { return min_avg_distance_; }
 
@@ -176,17 +197,45 @@ public:
     * level including the top one, cuts through smooth or convex surface (cup walls, table
     * tops and rims, fish bodies); merged leaves hang under their lowest common ancestor.
     * With setSplitComponents, a component keeps two leaves at least. 0 disables (the paper's
-    * behaviour). Default 3 (dev split, 1-RI with automatic k and the other defaults: 0
-    * (off) 0.224 with 10.5 parts per model, 2 0.182, 3 0.180 with 8.2, 4 0.181). */
+    * behaviour). Default 7, on the scale of the wide concavity (setLeafMergeRings 5; dev
+    * split, 1-RI with automatic k and the other defaults: 0 (off) 0.213 with 10.3 parts per
+    * model, 5 0.164, 7 0.158 with 7.2, 8 0.159, 10 0.166 with 6.6). Without the wide
+    * concavity and the salience trade-off, 3 was best (0.171). */
   void setLeafMergeConcavity (double value) { leaf_merge_concavity_ = value; }
   double getLeafMergeConcavity () const { return leaf_merge_concavity_; }
 
   /** \brief A weak boundary is still kept when its length over the square root of the smaller
     * leaf's area is below this (a limb or handle on a smooth joint; a cylinder of radius r
-    * and length h cut off gives sqrt (2 pi r / h)). 0: no boundary is protected. Default 2
-    * (dev split: 1.5 gives 0.180 with 7.4 parts per model, 2 0.180 with 8.2, 2.5 0.185). */
+    * and length h cut off gives sqrt (2 pi r / h)). 0: no boundary is protected. With the
+    * salience trade-off (setLeafMergeWeakProtrusion) this is the threshold at the merge
+    * concavity. Default 3.5 (dev split with the other defaults: 3 0.159, 3.5 0.158, 4 0.158
+    * (at concavity 8); without wide concavity, concavity 3: 2 0.173, 3 0.164, 4 0.165;
+    * without the trade-off either: 1.5 0.170, 2 0.171, 3 0.202). */
   void setLeafMergeProtrusion (double value) { leaf_merge_protrusion_ = value; }
   double getLeafMergeProtrusion () const { return leaf_merge_protrusion_; }
+
+  /** \brief Salience trade-off for the leaf merge: the protrusion threshold of a weak
+    * boundary grows linearly with its concavity, from this value on a boundary with no
+    * concave arc to setLeafMergeProtrusion at setLeafMergeConcavity, so a cut on smooth or
+    * convex surface (a cup's wall from its bottom, a table top along its rim) needs a much
+    * narrower neck to stand than one on a shallow crease. < 0: off, a flat threshold.
+    * Default 0.8 (dev split, without wide concavity, concavity 3 and protrusion 3: off 0.202
+    * with 9.4 parts per model (0.171 with protrusion 2); 0.5 0.169; 0.8 0.164 with 7.4
+    * parts; cups 0.197 to 0.061, busts 0.370 to 0.307, humans 0.122 to 0.150: smooth joints
+    * of limbs; with the defaults, 1.1 gives 0.158 too). */
+  void setLeafMergeWeakProtrusion (double value) { leaf_merge_weak_protrusion_ = value; }
+  double getLeafMergeWeakProtrusion () const { return leaf_merge_weak_protrusion_; }
+
+  /** \brief Wide boundary concavity for the leaf merge (pcl::mesh_decomp::
+    * wideBoundaryConcavity): each boundary arc's strength is raised to the concavity between
+    * the smoothed normals of this many face rings on either side, so a wide smooth valley or
+    * a crease the cut misses by a face or two counts. 0: off, only the arcs on the cut.
+    * Default 5 (dev split, concavity 8 and protrusion 3.5 with the other defaults: 0.159;
+    * rings 6 0.159; with protrusion 3: 0 (concavity 3) 0.164, 1 (concavity 4) 0.168, 2
+    * (5) 0.165, 3 (5) 0.163, 4 (7) 0.162, 5 (8) 0.162). Counted on the decomposed mesh
+    * (the simplified one above the simplification threshold). */
+  void setLeafMergeRings (int rings) { leaf_merge_rings_ = rings; }
+  int getLeafMergeRings () const { return leaf_merge_rings_; }
 
   /** \brief Beyond the paper: when the automatic top-level split of a component yields one
     * patch (its concave dihedral spread is below the threshold, or a representative lands on
@@ -202,6 +251,18 @@ public:
     * neighbour (the crumbs that the Rand Index hardly sees). Default 0.01. */
   void setMinPatchArea (double fraction) { min_patch_area_ = fraction; }
   double getMinPatchArea () const { return min_patch_area_; }
+
+  /** \brief Beyond the paper: when a representative of a split ends up with a crumb (its
+    * patch after the minimum cuts is below the minimum patch area, e.g. a spike of a few
+    * faces that the angular distance makes the farthest face), its faces are excluded and the
+    * representatives and k are chosen again, up to this many times; otherwise the clean-up
+    * merges the crumb back and the split loses a part or fails. Of the attempts, the one
+    * with the most patches that are not crumbs is kept (the first on a tie), so a split
+    * whose crumbs cost nothing stays as it was. 0 is the paper's behaviour. Default 2 (dev
+    * split, 1-RI with the other defaults: 0 gives 0.155, 2 0.150; teddy 163, whose top split
+    * had a representative on a two-face spike: 0.384 without, 0.118 with). */
+  void setCrumbRetries (int n) { crumb_retries_ = n; }
+  int getCrumbRetries () const { return crumb_retries_; }
 
   /** \brief Patches with fewer faces are not split. Default 40. */
   void setMinPatchFaces (int n) { min_patch_faces_ = n; }
@@ -284,21 +345,25 @@ private:
   double eta_convex_ = 0.1;
   double epsilon_ = 0.2;
   int k_ = -1;
-  int max_k_ = 8;
+  int max_k_ = 6;
   int max_iterations_ = 4;
   int average_samples_ = 3;
-  int max_depth_ = 3;
+  int max_depth_ = 5;
   double min_rep_distance_ = 0.15;
-  double min_avg_distance_ = 0.1;
+  double min_avg_distance_ = 0.3;
   double min_dihedral_spread_ = 0.2;
   double min_boundary_concavity_ = 2.0;
-  double leaf_merge_concavity_ = 3.0;
-  double leaf_merge_protrusion_ = 2.0;
+  double leaf_merge_concavity_ = 7.0;
+  double leaf_merge_protrusion_ = 3.5;
+  double leaf_merge_weak_protrusion_ = 0.8;
+  int leaf_merge_rings_ = 5;
   bool split_components_ = true;
   bool star_shaped_ = false;
   bool hard_update_ = true;
   double min_patch_area_ = 0.01;
   int min_patch_faces_ = 40;
+  int crumb_retries_ = 2;
+  double gap_drop_exponent_ = 1.0;
 
   int simplification_target_ = 15000;
   int simplification_threshold_ = 0;
