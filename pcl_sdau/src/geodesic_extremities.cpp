@@ -18,7 +18,8 @@ namespace sdau
 pcl::Indices
 findGeodesicExtremities (const pcl::decomp::CsrGraph& graph, int num_sources,
                          double min_persistence, std::size_t min_component_size,
-                         std::vector<double>& field)
+                         std::vector<double>& field,
+                         const std::vector<pcl::index_t>* node_order)
 {
   const std::size_t n = graph.numNodes ();
   field.assign (n, 0.0);
@@ -29,8 +30,12 @@ findGeodesicExtremities (const pcl::decomp::CsrGraph& graph, int num_sources,
   std::vector<pcl::index_t> component;
   const std::size_t num_components = pcl::decomp::connectedComponents (graph, component);
   std::vector<pcl::Indices> members (num_components);
-  for (std::size_t v = 0; v < n; ++v)
-    members[component[v]].push_back (static_cast<pcl::index_t> (v));
+  const bool ordered = node_order && node_order->size () == n;
+  for (std::size_t t = 0; t < n; ++t)
+  {
+    const pcl::index_t v = ordered ? (*node_order)[t] : static_cast<pcl::index_t> (t);
+    members[component[v]].push_back (v);
+  }
 
   pcl::decomp::DijkstraSearch search (graph);
   std::vector<double> nearest (n);

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 namespace pcl
 {
@@ -38,7 +39,9 @@ buildKnnGraph (const std::vector<pcl::Indices>& neighbours,
       }
   for (std::size_t v = 0; v < n; ++v)
     offsets[v + 1] += offsets[v];
-  std::vector<std::pair<pcl::index_t, double>> rows (offsets[n]);
+  // Rows hold the squared float distances (half the memory of a double length; the order
+  // and the final lengths are the same).
+  std::vector<std::pair<pcl::index_t, float>> rows (offsets[n]);
   {
     std::vector<pcl::index_t> fill (offsets.begin (), offsets.end () - 1);
     for (std::size_t i = 0; i < n; ++i)
@@ -46,9 +49,9 @@ buildKnnGraph (const std::vector<pcl::Indices>& neighbours,
         if (kept (i, j))
         {
           const pcl::index_t t = neighbours[i][j];
-          const double w = std::sqrt (static_cast<double> (sqr_distances[i][j]));
-          rows[fill[i]++] = {t, w};
-          rows[fill[t]++] = {static_cast<pcl::index_t> (i), w};
+          const float d2 = sqr_distances[i][j];
+          rows[fill[i]++] = {t, d2};
+          rows[fill[t]++] = {static_cast<pcl::index_t> (i), d2};
         }
   }
   // Sort and deduplicate each row; the two copies of a pair have the same length.
@@ -75,10 +78,41 @@ buildKnnGraph (const std::vector<pcl::Indices>& neighbours,
     for (pcl::index_t a = 0; a < row_size[v]; ++a)
     {
       targets[csr_offsets[v] + a] = rows[offsets[v] + a].first;
-      weights[csr_offsets[v] + a] = rows[offsets[v] + a].second;
+      weights[csr_offsets[v] + a] = std::sqrt (static_cast<double> (rows[offsets[v] + a].second));
     }
   return pcl::decomp::CsrGraph (std::move (csr_offsets), std::move (targets),
                                 std::move (weights));
+}
+
+pcl::decomp::CsrGraph
+renumberGraph (const pcl::decomp::CsrGraph& graph, const std::vector<pcl::index_t>& new_id)
+{
+  const std::size_t n = graph.numNodes ();
+  if (new_id.size () != n)
+    return pcl::decomp::CsrGraph ();
+  std::vector<pcl::index_t> offsets (n + 1, 0);
+  for (std::size_t v = 0; v < n; ++v)
+    offsets[new_id[v] + 1] = graph.degree (static_cast<pcl::index_t> (v));
+  for (std::size_t v = 0; v < n; ++v)
+    offsets[v + 1] += offsets[v];
+  std::vector<pcl::index_t> targets (graph.numArcs ());
+  std::vector<double> weights (graph.numArcs ());
+  std::vector<std::pair<pcl::index_t, double>> row;
+  for (std::size_t v = 0; v < n; ++v)
+  {
+    row.clear ();
+    for (pcl::index_t a = graph.begin (static_cast<pcl::index_t> (v));
+         a < graph.end (static_cast<pcl::index_t> (v)); ++a)
+      row.emplace_back (new_id[graph.target (a)], graph.weight (a));
+    std::sort (row.begin (), row.end ());
+    pcl::index_t out = offsets[new_id[v]];
+    for (const auto& arc : row)
+    {
+      targets[out] = arc.first;
+      weights[out++] = arc.second;
+    }
+  }
+  return pcl::decomp::CsrGraph (std::move (offsets), std::move (targets), std::move (weights));
 }
 
 double

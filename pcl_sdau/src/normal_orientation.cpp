@@ -58,17 +58,17 @@ orientNormalsOutward (const pcl::PointCloud<pcl::PointXYZ>& points,
   };
   // Arc weights 1 - |transported . n_v| do not change when either normal flips, so they
   // are computed once, independently per arc, before the tree is grown.
+  // Kept as the float |cos| (exact; half the memory of the double weight).
   const auto num_arcs = static_cast<std::ptrdiff_t> (graph.targets ().size ());
-  std::vector<double> arc_weight (num_arcs);
+  std::vector<float> arc_cos (num_arcs);
   threads = threadCount (threads);
 #pragma omp parallel for num_threads (threads) schedule (static)
   for (std::ptrdiff_t u = 0; u < static_cast<std::ptrdiff_t> (n); ++u)
     for (pcl::index_t a = graph.begin (u); a < graph.end (u); ++a)
     {
       const pcl::index_t v = graph.target (a);
-      const double c = std::abs (transported (static_cast<pcl::index_t> (u), v)
-                                     .dot (normals[v].getNormalVector3fMap ()));
-      arc_weight[a] = 1.0 - c;
+      arc_cos[a] = std::abs (transported (static_cast<pcl::index_t> (u), v)
+                                 .dot (normals[v].getNormalVector3fMap ()));
     }
   // Prim's algorithm from the lowest index of each component: deterministic.
   using Entry = std::tuple<double, pcl::index_t, pcl::index_t>; // weight, node, parent
@@ -94,7 +94,7 @@ orientNormalsOutward (const pcl::PointCloud<pcl::PointXYZ>& points,
         const pcl::index_t v = graph.target (a);
         if (done[v])
           continue;
-        heap.emplace (arc_weight[a], v, u);
+        heap.emplace (1.0 - static_cast<double> (arc_cos[a]), v, u);
       }
     }
   }

@@ -238,7 +238,8 @@ runPipeline (const pcl::PointCloud<pcl::PointXYZ>& points,
       const auto min_component = static_cast<std::size_t> (
           std::max (10.0, par.min_part_fraction * static_cast<double> (n)));
       const pcl::Indices tips = findGeodesicExtremities (
-          res.graph, par.geodesic_sources, par.geodesic_persistence, min_component, field);
+          res.graph, par.geodesic_sources, par.geodesic_persistence, min_component, field,
+          par.scan_order);
       // Geodesic tips first: they are 3D extremities, view-independent.
       markers.insert (markers.begin (), tips.begin (), tips.end ());
       if (par.core_marker && !tips.empty ())

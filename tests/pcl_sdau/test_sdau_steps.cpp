@@ -10,12 +10,15 @@
 #include <pcl/segmentation/sdau/minima_rule_growing.h>
 #include <pcl/segmentation/sdau/normal_orientation.h>
 #include <pcl/segmentation/sdau/region_merging.h>
+#include <pcl/segmentation/sdau_segmentation.h>
 
 #include <pcl/features/normal_3d.h>
 #include <pcl/search/kdtree.h>
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <random>
 #include <set>
 
 using namespace pcl::sdau;
@@ -205,4 +208,102 @@ TEST (SDAUSteps, GrowingStopsAtConcavePointsAndRestarts)
   EXPECT_EQ (mergeNonConcaveRegions (graph, std::vector<char> (10, 0), 0.5, 1, merged), 1);
   std::vector<int> small = {0, 0, 0, 0, 0, 0, 0, 0, 1, 1};
   EXPECT_EQ (mergeSmallRegions (graph, 3, small), 1);
+}
+
+TEST (SDAUSteps, RenumberedGraphEqualsTheGraphBuiltInTheNewNumbering)
+{
+  const auto shape = sdau_test::sampleUnion (sdau_test::starParts (), 1500);
+  const Knn k = knn (shape.cloud, 10);
+  const std::size_t n = shape.cloud->size ();
+  std::vector<pcl::index_t> new_id (n);
+  for (std::size_t i = 0; i < n; ++i)
+    new_id[i] = static_cast<pcl::index_t> (i);
+  std::shuffle (new_id.begin (), new_id.end (), std::mt19937 (7));
+  Knn moved;
+  moved.nn.resize (n);
+  moved.d2.resize (n);
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    for (const auto q : k.nn[i])
+      moved.nn[new_id[i]].push_back (new_id[q]);
+    moved.d2[new_id[i]] = k.d2[i];
+  }
+  const auto direct = buildKnnGraph (moved.nn, moved.d2, 0.1);
+  const auto renumbered = renumberGraph (buildKnnGraph (k.nn, k.d2, 0.1), new_id);
+  EXPECT_EQ (renumbered.offsets (), direct.offsets ());
+  EXPECT_EQ (renumbered.targets (), direct.targets ());
+  EXPECT_EQ (renumbered.weights (), direct.weights ());
+  EXPECT_EQ (renumberGraph (direct, {}).numNodes (), 0u); // wrong size: empty graph
+}
+
+TEST (SDAUSteps, GeodesicScanOrderUndoesARenumbering)
+{
+  // The extremities of a renumbered graph scanned in the original order are the original
+  // ones, renumbered; the field too.
+  const auto shape = sdau_test::sampleUnion (sdau_test::humanoidParts (), 3000);
+  const Knn k = knn (shape.cloud, 12);
+  const auto graph = buildKnnGraph (k.nn, k.d2, 0.0);
+  const std::size_t n = graph.numNodes ();
+  std::vector<pcl::index_t> new_id (n), scan (n);
+  for (std::size_t i = 0; i < n; ++i)
+    new_id[i] = static_cast<pcl::index_t> (i);
+  std::shuffle (new_id.begin (), new_id.end (), std::mt19937 (11));
+  for (std::size_t i = 0; i < n; ++i)
+    scan[i] = new_id[i]; // original node i comes i-th
+  std::vector<double> field, moved_field;
+  const pcl::Indices tips = findGeodesicExtremities (graph, 4, 0.05, 10, field);
+  const pcl::Indices moved_tips = findGeodesicExtremities (renumberGraph (graph, new_id), 4,
+                                                           0.05, 10, moved_field, &scan);
+  ASSERT_FALSE (tips.empty ());
+  ASSERT_EQ (moved_tips.size (), tips.size ());
+  for (std::size_t t = 0; t < tips.size (); ++t)
+    EXPECT_EQ (moved_tips[t], new_id[tips[t]]);
+  for (std::size_t i = 0; i < n; ++i)
+    EXPECT_NEAR (moved_field[new_id[i]], field[i], 1e-9);
+}
+
+TEST (SDAUSteps, PerPointResultsFollowTheProcessedIndices)
+{
+  // SDAUSegmentation works in a spatial order internally; its per-point results must come
+  // back in the order of the processed indices (here every other point, backwards).
+  const auto shape = sdau_test::sampleUnion (sdau_test::humanoidParts (), 6000);
+  pcl::IndicesPtr indices (new pcl::Indices);
+  for (int i = static_cast<int> (shape.cloud->size ()) - 1; i >= 0; i -= 2)
+    indices->push_back (i);
+  pcl::SDAUSegmentation<pcl::PointXYZ> sdau;
+  sdau.setInputCloud (shape.cloud);
+  sdau.setIndices (indices);
+  std::vector<pcl::PointIndices> parts;
+  sdau.segment (parts);
+  ASSERT_FALSE (parts.empty ());
+  const pcl::Indices& processed = sdau.getProcessedIndices ();
+  ASSERT_EQ (processed, *indices);
+  const auto& graph = sdau.getKnnGraph ();
+  const auto& normals = sdau.getNormals ();
+  ASSERT_EQ (graph.numNodes (), processed.size ());
+  ASSERT_EQ (normals.size (), processed.size ());
+  ASSERT_EQ (sdau.getCurvatures ().size (), processed.size ());
+  ASSERT_EQ (sdau.getNormalVariation ().size (), processed.size ());
+  double sum_cos = 0.0;
+  std::size_t arcs = 0;
+  for (std::size_t u = 0; u < graph.numNodes (); ++u)
+  {
+    const Eigen::Vector3f pu = (*shape.cloud)[processed[u]].getVector3fMap ();
+    for (pcl::index_t a = graph.begin (u); a < graph.end (u); ++a)
+    {
+      const Eigen::Vector3f d = (*shape.cloud)[processed[graph.target (a)]].getVector3fMap () - pu;
+      EXPECT_NEAR (graph.weight (a), d.norm (), 1e-5);
+      if (a > graph.begin (u))
+        EXPECT_LT (graph.target (a - 1), graph.target (a)); // rows sorted
+      sum_cos += std::abs (d.normalized ().dot (normals[u].getNormalVector3fMap ()));
+      ++arcs;
+    }
+  }
+  // Normals of the right points are nearly perpendicular to the arcs; shuffled ones are not.
+  EXPECT_LT (sum_cos / arcs, 0.25);
+  const std::vector<int>& labels = sdau.getPointLabels ();
+  for (const auto m : sdau.getMarkers ())
+    EXPECT_GE (labels[m], 0);
+  for (std::size_t i = 0; i < shape.cloud->size (); ++i)
+    EXPECT_EQ (labels[i] >= 0, i % 2 == (shape.cloud->size () - 1) % 2) << i;
 }

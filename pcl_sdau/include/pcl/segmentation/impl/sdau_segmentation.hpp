@@ -4,6 +4,7 @@
 #pragma once
 
 #include <pcl/segmentation/sdau_segmentation.h>
+#include <pcl/segmentation/sdau/knn_graph.h>
 #include <pcl/segmentation/sdau/spatial_order.h>
 #include <pcl/segmentation/sdau/thread_count.h>
 
@@ -11,6 +12,7 @@
 #include <pcl/common/point_tests.h>
 #include <pcl/search/kdtree.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 
@@ -139,24 +141,34 @@ pcl::SDAUSegmentation<PointT>::segment (std::vector<pcl::PointIndices>& parts)
     return fail ();
   }
 
-  // Work arrays over the processed points, in index order.
+  // Work arrays over the processed points in Morton order: the kNN graph, the Dijkstra
+  // runs, the orientation tree and the growth then walk memory in step with space (at a
+  // million points the graph stages took twice as long in input order). Every result is
+  // mapped back below; the steps whose result depends on a scan order get the original one.
   std::vector<int> to_work (input_->size (), -1);
   processed_ = *indices_;
-  pcl::PointCloud<pcl::PointXYZ> work;
-  work.resize (n);
-  for (std::size_t i = 0; i < n; ++i)
+  for (const auto i : processed_)
   {
-    const PointT& p = (*input_)[processed_[i]];
-    work[i].x = p.x;
-    work[i].y = p.y;
-    work[i].z = p.z;
-    if (to_work[processed_[i]] >= 0)
+    if (to_work[i] >= 0)
     {
-      PCL_ERROR ("%s index %d appears twice in the indices\n", where,
-                 static_cast<int> (processed_[i]));
+      PCL_ERROR ("%s index %d appears twice in the indices\n", where, static_cast<int> (i));
       return fail ();
     }
-    to_work[processed_[i]] = static_cast<int> (i);
+    to_work[i] = 0;
+  }
+  // order[w]: position in processed_ of work point w; work_input[w]: its input index.
+  const std::vector<pcl::index_t> order = sdau::spatialOrder (*input_, &processed_);
+  pcl::Indices work_input (n);
+  pcl::PointCloud<pcl::PointXYZ> work;
+  work.resize (n);
+  for (std::size_t w = 0; w < n; ++w)
+  {
+    work_input[w] = processed_[order[w]];
+    const PointT& p = (*input_)[work_input[w]];
+    work[w].x = p.x;
+    work[w].y = p.y;
+    work[w].z = p.z;
+    to_work[work_input[w]] = static_cast<int> (w);
   }
 
   if (!search_)
@@ -166,24 +178,39 @@ pcl::SDAUSegmentation<PointT>::segment (std::vector<pcl::PointIndices>& parts)
   std::vector<std::vector<float>> sqr_distances (n);
   // Queries are independent and the search is only read: PCL's OMP features share it too.
   const unsigned int threads = sdau::threadCount (threads_);
-  const std::vector<pcl::index_t> visit = sdau::spatialOrder (work);
-#pragma omp parallel for num_threads (threads) schedule (static)
-  for (std::ptrdiff_t t = 0; t < static_cast<std::ptrdiff_t> (n); ++t)
   {
-    const pcl::index_t i = visit[t];
-    search_->nearestKSearch ((*input_)[processed_[i]], k + 1, neighbours[i], sqr_distances[i]);
-    for (auto& q : neighbours[i])
-      q = to_work[q];
-    // A search honouring other indices could return points outside the processed set.
-    std::size_t w = 0;
-    for (std::size_t j = 0; j < neighbours[i].size (); ++j)
-      if (neighbours[i][j] >= 0)
+    // Two passes: the queries write into flat arrays, the lists are made afterwards. The
+    // search's temporary allocations interleaved with a million small lists fragmented
+    // the heap to three times the lists' size.
+    const std::size_t stride = static_cast<std::size_t> (k) + 1;
+    pcl::Indices flat (n * stride);
+    std::vector<float> flat_d2 (n * stride);
+    std::vector<pcl::index_t> count (n, 0);
+#pragma omp parallel num_threads (threads)
+    {
+      pcl::Indices found;
+      std::vector<float> found_d2;
+#pragma omp for schedule (static)
+      for (std::ptrdiff_t w = 0; w < static_cast<std::ptrdiff_t> (n); ++w)
       {
-        neighbours[i][w] = neighbours[i][j];
-        sqr_distances[i][w++] = sqr_distances[i][j];
+        search_->nearestKSearch ((*input_)[work_input[w]], k + 1, found, found_d2);
+        // A search honouring other indices could return points outside the processed set.
+        std::size_t m = 0;
+        for (std::size_t j = 0; j < found.size () && m < stride; ++j)
+          if (to_work[found[j]] >= 0)
+          {
+            flat[w * stride + m] = to_work[found[j]];
+            flat_d2[w * stride + m++] = found_d2[j];
+          }
+        count[w] = static_cast<pcl::index_t> (m);
       }
-    neighbours[i].resize (w);
-    sqr_distances[i].resize (w);
+    }
+    for (std::size_t w = 0; w < n; ++w)
+    {
+      neighbours[w].assign (flat.begin () + w * stride, flat.begin () + w * stride + count[w]);
+      sqr_distances[w].assign (flat_d2.begin () + w * stride,
+                               flat_d2.begin () + w * stride + count[w]);
+    }
   }
   const double knn_ms =
       std::chrono::duration<double, std::milli> (std::chrono::steady_clock::now () - start).count ();
@@ -192,8 +219,8 @@ pcl::SDAUSegmentation<PointT>::segment (std::vector<pcl::PointIndices>& parts)
   if (input_normals_)
   {
     work_normals.resize (n);
-    for (std::size_t i = 0; i < n; ++i)
-      work_normals[i] = (*input_normals_)[processed_[i]];
+    for (std::size_t w = 0; w < n; ++w)
+      work_normals[w] = (*input_normals_)[work_input[w]];
   }
   pcl::Indices work_markers;
   for (const auto m : user_markers_)
@@ -227,26 +254,52 @@ pcl::SDAUSegmentation<PointT>::segment (std::vector<pcl::PointIndices>& parts)
   par.min_part_fraction = min_part_fraction_;
   par.threads = threads_;
   par.noise_neighbour_factor = noise_neighbour_factor_;
+  // The work points in the order of the processed indices, for the steps whose result
+  // depends on a scan order: they then give what they gave before the renumbering.
+  std::vector<pcl::index_t> scan (n);
+  for (std::size_t w = 0; w < n; ++w)
+    scan[order[w]] = static_cast<pcl::index_t> (w);
+  par.scan_order = &scan;
   sdau::PipelineResults res;
   if (!sdau::runPipeline (work, neighbours, sqr_distances, input_normals_ ? &work_normals : nullptr,
                           work_markers, par, res))
     return fail ();
 
-  auto toInput = [&] (const pcl::Indices& list) {
+  // The lists were built sorted by work index; contour and hull are sets (sorted again by
+  // input index), markers keep their order (it ranks them).
+  auto toInput = [&] (const pcl::Indices& list, bool sorted) {
     pcl::Indices out;
     out.reserve (list.size ());
-    for (const auto i : list)
-      out.push_back (processed_[i]);
+    for (const auto w : list)
+      out.push_back (work_input[w]);
+    if (sorted)
+      std::sort (out.begin (), out.end ());
     return out;
   };
-  markers_ = toInput (res.markers);
-  contour_ = toInput (res.contour);
-  hull_ = toInput (res.hull);
-  normals_ = std::move (res.normals);
-  curvatures_ = std::move (res.curvatures);
-  variation_ = std::move (res.variation);
-  variation_variance_ = std::move (res.variation_variance);
-  graph_ = std::move (res.graph);
+  markers_ = toInput (res.markers, false);
+  contour_ = toInput (res.contour, true);
+  hull_ = toInput (res.hull, true);
+  // Per-point arrays back to the order of the processed indices.
+  normals_.resize (n);
+  curvatures_.resize (n);
+  variation_.resize (res.variation.size () == n ? n : 0);
+  variation_variance_.resize (res.variation_variance.size () == n ? n : 0);
+  for (std::size_t w = 0; w < n; ++w)
+  {
+    normals_[order[w]] = res.normals[w];
+    curvatures_[order[w]] = res.curvatures[w];
+    if (!variation_.empty ())
+      variation_[order[w]] = res.variation[w];
+    if (!variation_variance_.empty ())
+      variation_variance_[order[w]] = res.variation_variance[w];
+  }
+  // The neighbour lists are no longer needed: free them before the graph is copied.
+  std::vector<pcl::Indices> ().swap (neighbours);
+  std::vector<std::vector<float>> ().swap (sqr_distances);
+  res.normals.clear ();
+  res.curvatures.clear ();
+  graph_ = sdau::renumberGraph (res.graph, order);
+  res.graph = pcl::decomp::CsrGraph ();
   spacing_ = res.spacing;
   used_concavity_threshold_ = res.concavity_threshold;
   noise_level_ = res.noise_level;

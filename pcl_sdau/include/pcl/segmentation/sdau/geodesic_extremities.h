@@ -29,12 +29,18 @@ namespace sdau
   * \param[in] min_persistence relative persistence threshold in [0, 1]
   * \param[in] min_component_size components with fewer nodes get no marker
   * \param[out] field the AGD value per node (0 on components below min_component_size)
+  * \param[in] node_order the order in which the nodes are scanned (a permutation of 0..n-1;
+  *            nullptr: index order). It picks the first point, and each sampling step
+  *            takes a node farther than the best one so far while it updates the distances,
+  *            so the order also picks the next source. A caller that renumbers its points
+  *            (for locality) passes its original order to keep the result of that order.
   * \return the extremity nodes, by decreasing persistence (ties: smaller index first)
   */
 pcl::Indices
 findGeodesicExtremities (const pcl::decomp::CsrGraph& graph, int num_sources,
                          double min_persistence, std::size_t min_component_size,
-                         std::vector<double>& field);
+                         std::vector<double>& field,
+                         const std::vector<pcl::index_t>* node_order = nullptr);
 
 } // namespace sdau
 } // namespace pcl

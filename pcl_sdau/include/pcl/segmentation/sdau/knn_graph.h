@@ -27,6 +27,15 @@ buildKnnGraph (const std::vector<pcl::Indices>& neighbours,
                const std::vector<std::vector<float>>& sqr_distances, double max_distance,
                unsigned int threads = 1);
 
+/** \brief The same graph with its nodes renumbered: node v becomes new_id[v].
+  * Rows stay sorted by target (as buildKnnGraph makes them), so the result equals the graph
+  * built directly in the new numbering.
+  * \param[in] graph the graph
+  * \param[in] new_id a permutation of 0..n-1
+  */
+pcl::decomp::CsrGraph
+renumberGraph (const pcl::decomp::CsrGraph& graph, const std::vector<pcl::index_t>& new_id);
+
 /** \brief Mean distance of a point to its nearest distinct neighbour (the point spacing).
   * Coincident points are ignored; returns 0 when no point has a distinct neighbour. */
 double

@@ -53,6 +53,9 @@ struct PipelineParameters
   double min_part_fraction = 0.01;
   unsigned int threads = 1; ///< 0 = automatic
   int noise_neighbour_factor = 8; ///< wider fits under heavy noise (<= 1: off)
+  /// The points in the caller's own order when it renumbered them (nullptr: index order);
+  /// the geodesic sampling scans them in this order.
+  const std::vector<pcl::index_t>* scan_order = nullptr;
 };
 
 /** \brief Everything the pipeline computes; per-point arrays are in the order of points. */
