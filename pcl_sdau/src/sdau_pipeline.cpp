@@ -272,9 +272,14 @@ runPipeline (const pcl::PointCloud<pcl::PointXYZ>& points,
   if (par.noise_factor > 0.0 && !res.variation.empty ())
     threshold = std::max (threshold, par.noise_factor * 0.5 * std::sqrt (static_cast<float> (res.noise_level)));
   res.concavity_threshold = threshold;
+  // Curvature is compared in units of the spacing, which shrinks as the density grows:
+  // above 100k points the same crease fell below the threshold (1M-point humanoid: 6 % of
+  // the points concave instead of 12 %, 4 parts instead of 6). The unit stays the spacing
+  // the surface would have at 100k points.
+  const double unit = s * std::sqrt (std::max (1.0, static_cast<double> (n) / 1e5));
   std::vector<char> concave;
   const std::vector<char> stop =
-      minimaRuleBoundary (k2, res.variation, s, threshold, par.variation_threshold, concave);
+      minimaRuleBoundary (k2, res.variation, unit, threshold, par.variation_threshold, concave);
   if (par.concave_penalty > 0.0)
   {
     // Soft minima rule: crossing a concave crease costs in proportion to its depth.
@@ -282,7 +287,7 @@ runPipeline (const pcl::PointCloud<pcl::PointXYZ>& points,
     for (std::size_t i = 0; i < n; ++i)
       if (std::isfinite (k2[i]) && k2[i] < 0.0f)
         cost[i] = static_cast<float> (
-            1.0 + par.concave_penalty * std::min (10.0, -k2[i] * s / threshold));
+            1.0 + par.concave_penalty * std::min (10.0, -k2[i] * unit / threshold));
     growRegions (res.graph, mean, std::vector<char> (), markers, res.labels, cost);
   }
   else

@@ -177,7 +177,9 @@ public:
   double
   getGeodesicPersistence () const { return geodesic_persistence_; }
 
-  /** \brief Minima rule: a point is concave when k2 * s < -threshold (default 0.01). */
+  /** \brief Minima rule: a point is concave when k2 * s < -threshold (default 0.01). Above
+    * 100k points s is replaced by s sqrt (n / 100k), the spacing of 100k points on the same
+    * surface, so that a crease stays concave as the density grows. */
   void
   setConcavityThreshold (double t) { concavity_threshold_ = t; }
 
