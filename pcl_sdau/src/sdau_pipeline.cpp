@@ -239,7 +239,8 @@ runPipeline (const pcl::PointCloud<pcl::PointXYZ>& points,
       const auto min_component = static_cast<std::size_t> (
           std::max (10.0, par.min_part_fraction * static_cast<double> (n)));
       const pcl::Indices tips = findGeodesicExtremities (
-          res.graph, par.geodesic_sources, par.geodesic_persistence, min_component, field);
+          res.graph, par.geodesic_sources, par.geodesic_persistence, min_component, field,
+          par.scan_order);
       // Geodesic tips first: they are 3D extremities, view-independent.
       markers.insert (markers.begin (), tips.begin (), tips.end ());
       if (par.core_marker && !tips.empty ())
@@ -272,20 +273,25 @@ runPipeline (const pcl::PointCloud<pcl::PointXYZ>& points,
   if (par.noise_factor > 0.0 && !res.variation.empty ())
     threshold = std::max (threshold, par.noise_factor * 0.5 * std::sqrt (static_cast<float> (res.noise_level)));
   res.concavity_threshold = threshold;
+  // Curvature is compared in units of the spacing, which shrinks as the density grows:
+  // above 100k points the same crease fell below the threshold (1M-point humanoid: 6 % of
+  // the points concave instead of 12 %, 4 parts instead of 6). The unit stays the spacing
+  // the surface would have at 100k points.
+  const double unit = s * std::sqrt (std::max (1.0, static_cast<double> (n) / 1e5));
   // Sharp concave folds close the holes that arcs across a crease's wedge leave in the
   // concave band: they count as the deepest concave points. Heavy noise (the gate of the
   // wide fits) folds normals everywhere, so the rule is off there.
   if (par.fold_angle > 0.0 && !(res.noise_level > 0.05))
   {
     const std::vector<char> fold = findConcaveFolds (points, res.normals, res.graph, par.fold_angle);
-    const auto deepest = static_cast<float> (-10.0 * threshold / s);
+    const auto deepest = static_cast<float> (-10.0 * threshold / unit);
     for (std::size_t i = 0; i < n; ++i)
       if (fold[i] && !(k2[i] <= deepest))
         k2[i] = deepest;
   }
   std::vector<char> concave;
   const std::vector<char> stop =
-      minimaRuleBoundary (k2, res.variation, s, threshold, par.variation_threshold, concave);
+      minimaRuleBoundary (k2, res.variation, unit, threshold, par.variation_threshold, concave);
   if (par.concave_penalty > 0.0)
   {
     // Soft minima rule: crossing a concave crease costs in proportion to its depth.
@@ -293,7 +299,7 @@ runPipeline (const pcl::PointCloud<pcl::PointXYZ>& points,
     for (std::size_t i = 0; i < n; ++i)
       if (std::isfinite (k2[i]) && k2[i] < 0.0f)
         cost[i] = static_cast<float> (
-            1.0 + par.concave_penalty * std::min (10.0, -k2[i] * s / threshold));
+            1.0 + par.concave_penalty * std::min (10.0, -k2[i] * unit / threshold));
     growRegions (res.graph, mean, std::vector<char> (), markers, res.labels, cost);
   }
   else
