@@ -372,19 +372,15 @@ FuzzyCutDecomposition::splitNode (pcl::index_t node_id, int forced_k, double roo
     mesh_decomp::farthestRepresentatives (cache, centre, k_max + 1, reps, gaps,
                                           excluded.empty () ? nullptr : &excluded);
     gap = gaps.size () > 1 ? gaps[1] : 0.0;
-    if (automatic && !is_root &&
-        (avg_distance < min_avg_distance_ * root_avg_distance || gap < min_rep_distance_ * root_gap))
-    {
-      if (attempt == 0)
-        return;
-      break;
-    }
-    k = automatic ? mesh_decomp::selectPatchCount (gaps, max_k_, gap_drop_exponent_)
-                  : std::min<int> (forced_k, static_cast<int> (reps.size ()));
+    const bool stop = automatic && !is_root &&
+                      (avg_distance < min_avg_distance_ * root_avg_distance || gap < min_rep_distance_ * root_gap);
+    k = stop ? 0
+             : automatic ? mesh_decomp::selectPatchCount (gaps, max_k_, gap_drop_exponent_)
+                         : std::min<int> (forced_k, static_cast<int> (reps.size ()));
     if (k < 2)
     {
       if (attempt == 0)
-        return;
+        return; // no split at all; a retry that cannot split leaves the best attempt so far
       break;
     }
     reps.resize (k);

@@ -12,7 +12,6 @@
 #include <pcl/segmentation/sdau/normal_orientation.h>
 #include <pcl/segmentation/sdau/normal_variation.h>
 #include <pcl/segmentation/sdau/region_merging.h>
-#include <pcl/segmentation/sdau/spatial_order.h>
 #include <pcl/segmentation/sdau/thread_count.h>
 
 #include <pcl/features/cubic_curvature_estimation.h>
@@ -105,7 +104,6 @@ runPipeline (const pcl::PointCloud<pcl::PointXYZ>& points,
                                   ? par.max_neighbour_distance_factor * s
                                   : 3.0 * medianNeighbourhoodRadius (sqr_distances);
   const unsigned int threads = threadCount (par.threads);
-  const std::vector<pcl::index_t> visit = spatialOrder (points);
   res.graph = buildKnnGraph (neighbours, sqr_distances, max_distance, threads);
   res.timings.knn = clock.lap ();
 
@@ -137,7 +135,7 @@ runPipeline (const pcl::PointCloud<pcl::PointXYZ>& points,
       std::vector<float> d2;
 #pragma omp for schedule (static)
       for (std::ptrdiff_t t = 0; t < static_cast<std::ptrdiff_t> (n); ++t)
-        tree.nearestKSearch ((*shared)[visit[t]], k_wide, wide[visit[t]], d2);
+        tree.nearestKSearch ((*shared)[t], k_wide, wide[t], d2);
     }
     fit = &wide;
     res.fit_neighbours = k_wide;
@@ -154,7 +152,7 @@ runPipeline (const pcl::PointCloud<pcl::PointXYZ>& points,
 #pragma omp parallel for num_threads (threads) schedule (static)
     for (std::ptrdiff_t t = 0; t < static_cast<std::ptrdiff_t> (n); ++t)
     {
-      const pcl::index_t i = visit[t];
+      const auto i = static_cast<pcl::index_t> (t);
       pcl::Normal& nrm = res.normals[i];
       EIGEN_ALIGN16 Eigen::Matrix3f covariance;
       Eigen::Vector4f centroid;
@@ -180,7 +178,7 @@ runPipeline (const pcl::PointCloud<pcl::PointXYZ>& points,
 #pragma omp parallel for num_threads (threads) schedule (static)
     for (std::ptrdiff_t t = 0; t < static_cast<std::ptrdiff_t> (n); ++t)
     {
-      const pcl::index_t i = visit[t];
+      const auto i = static_cast<pcl::index_t> (t);
       float k1, k2;
       Eigen::Vector3f dir;
       cubic.computePointCurvatures (points[i].getVector3fMap (),

@@ -76,7 +76,8 @@ struct PipelineResults
 };
 
 /** \brief Steps 1 (graph) to 8 of SDAU on finite points with precomputed kNN lists.
-  * \param[in] points finite positions
+  * \param[in] points finite positions, best in a spatially coherent order: every step walks
+  *   them in index order (SDAUSegmentation passes them in Morton order)
   * \param[in] neighbours kNN lists into points (the point itself may be included)
   * \param[in] sqr_distances matching squared distances
   * \param[in] input_normals one normal per point, or nullptr to estimate them
