@@ -431,8 +431,11 @@ FuzzyCutDecomposition::splitNode (pcl::index_t node_id, int forced_k, double roo
     }
 
     std::vector<double> patch_weight (k, 0.0);
+    // Faces no representative reaches (probabilities all zero) have no label yet; the
+    // connectivity clean-up below gives them one.
     for (std::size_t i = 0; i < n; ++i)
-      patch_weight[labels[i]] += weight[i];
+      if (labels[i] >= 0)
+        patch_weight[labels[i]] += weight[i];
     // A representative whose patch is a crumb (a spike, a thin fin: far away by angular
     // distance but no part) is lost to the clean-up below, and the split with it when no
     // two patches are left; pick the representatives again without those faces, and keep
