@@ -72,6 +72,7 @@ printHelp (const char* program)
   print_info ("  --variation T            growth stops where k_p > T (default %.3f)\n", d.getVariationThreshold ());
   print_info ("  --merge_concave F        merge parts with < F concave boundary (default %.2f)\n", d.getMergeConcaveFraction ());
   print_info ("  --fold_angle DEG         sharp concave folds (normals turning > DEG) are concave, 0 = off (default %.0f)\n", d.getFoldAngle ());
+  print_info ("  --limb_window F          heavy noise: limb boundaries where the cross-section widens, within F spacings, 0 = off (default %.0f)\n", d.getLimbWindowFactor ());
   print_info ("  --min_part F             parts below F * points are merged (default %.4f)\n", d.getMinPartFraction ());
   print_info ("  --no_orient              trust the input's normal_x/y/z fields as outward\n");
   print_info ("  --noise_neighbours F     heavy noise (median k_p > 0.05): fits use F (k + 1) neighbours, <= 1 off (default %d)\n", d.getNoiseNeighbourFactor ());
@@ -177,6 +178,9 @@ main (int argc, char** argv)
   double fold_angle = sdau.getFoldAngle ();
   pcl::console::parse_argument (argc, argv, "--fold_angle", fold_angle);
   sdau.setFoldAngle (fold_angle);
+  double limb_window = sdau.getLimbWindowFactor ();
+  pcl::console::parse_argument (argc, argv, "--limb_window", limb_window);
+  sdau.setLimbWindowFactor (limb_window);
   sdau.setMinPartFraction (min_part);
   int threads = static_cast<int> (sdau.getNumberOfThreads ());
   pcl::console::parse_argument (argc, argv, "--threads", threads);

@@ -8,6 +8,7 @@
 #include <pcl/segmentation/sdau/critical_markers.h>
 #include <pcl/segmentation/sdau/geodesic_extremities.h>
 #include <pcl/segmentation/sdau/knn_graph.h>
+#include <pcl/segmentation/sdau/limb_boundaries.h>
 #include <pcl/segmentation/sdau/minima_rule_growing.h>
 #include <pcl/segmentation/sdau/normal_orientation.h>
 #include <pcl/segmentation/sdau/normal_variation.h>
@@ -119,10 +120,11 @@ runPipeline (const pcl::PointCloud<pcl::PointXYZ>& points,
   // 0.02) drowns the shape in k-neighbourhoods: k_p ~ (sigma / h)^2. Normals and the cubic
   // fit then use wider neighbourhoods, which divide the curvature noise by about the cube
   // of the radius ratio; the graph, the contour and the growth keep the k neighbours.
+  const bool heavy_noise = res.noise_level > 0.05;
   const std::vector<pcl::Indices>* fit = &neighbours;
   std::vector<pcl::Indices> wide;
   res.fit_neighbours = neighbours.empty () ? 0 : static_cast<int> (neighbours[0].size ());
-  if (par.noise_neighbour_factor > 1 && res.noise_level > 0.05 && !neighbours.empty ())
+  if (par.noise_neighbour_factor > 1 && heavy_noise && !neighbours.empty ())
   {
     const int k_wide = static_cast<int> (std::min<std::size_t> (
         n, static_cast<std::size_t> (par.noise_neighbour_factor) * neighbours[0].size ()));
@@ -279,7 +281,7 @@ runPipeline (const pcl::PointCloud<pcl::PointXYZ>& points,
   // Sharp concave folds close the holes that arcs across a crease's wedge leave in the
   // concave band: they count as the deepest concave points. Heavy noise (the gate of the
   // wide fits) folds normals everywhere, so the rule is off there.
-  if (par.fold_angle > 0.0 && !(res.noise_level > 0.05))
+  if (par.fold_angle > 0.0 && !heavy_noise)
   {
     const std::vector<char> fold = findConcaveFolds (points, res.normals, res.graph, par.fold_angle);
     const auto deepest = static_cast<float> (-10.0 * threshold / unit);
@@ -309,6 +311,13 @@ runPipeline (const pcl::PointCloud<pcl::PointXYZ>& points,
   mergeSmallRegions (res.graph, min_size, res.labels);
   mergeNonConcaveRegions (res.graph, concave, par.merge_concave_fraction, 3, res.labels);
   mergeSmallRegions (res.graph, min_size, res.labels);
+  // Heavy noise blurs the creases where limbs meet the body, and the minima rule stops a
+  // limb short of its crease; the cross-section does not blur (sdau/limb_boundaries.h).
+  if (par.limb_window_factor > 0.0 && heavy_noise)
+  {
+    refineLimbBoundaries (res.graph, s, par.limb_window_factor, 0.5, res.labels);
+    mergeSmallRegions (res.graph, min_size, res.labels);
+  }
   res.timings.merging = clock.lap ();
   res.timings.total = clock.total ();
   return true;

@@ -8,6 +8,7 @@
 #include <pcl/segmentation/sdau/critical_markers.h>
 #include <pcl/segmentation/sdau/geodesic_extremities.h>
 #include <pcl/segmentation/sdau/knn_graph.h>
+#include <pcl/segmentation/sdau/limb_boundaries.h>
 #include <pcl/segmentation/sdau/minima_rule_growing.h>
 #include <pcl/segmentation/sdau/normal_orientation.h>
 #include <pcl/segmentation/sdau/region_merging.h>
@@ -395,4 +396,86 @@ TEST (SDAUSteps, PerPointResultsFollowTheProcessedIndices)
     EXPECT_GE (labels[m], 0);
   for (std::size_t i = 0; i < shape.cloud->size (); ++i)
     EXPECT_EQ (labels[i] >= 0, i % 2 == (shape.cloud->size () - 1) % 2) << i;
+}
+
+namespace
+{
+// Points per label.
+std::vector<std::size_t>
+partSizes (const std::vector<int>& labels, int parts)
+{
+  std::vector<std::size_t> size (parts, 0);
+  for (const int l : labels)
+    ++size[l];
+  return size;
+}
+} // namespace
+
+TEST (SDAUSteps, LimbBoundariesMoveToWhereTheCrossSectionWidens)
+{
+  // The table at 1 % noise, with each leg's upper 40 % given to the top (a limb that stopped
+  // short of its blurred crease) or the top around each leg given to the leg (one that ran
+  // over it): the boundary returns to the crease from either side.
+  const auto shape = sdau_test::sampleUnion (sdau_test::tableParts (), 8000, 2, 0.01);
+  const Knn k = knn (shape.cloud, 20);
+  const auto graph = buildKnnGraph (k.nn, k.d2, 0.0);
+  const double spacing = meanSpacing (k.nn, k.d2);
+  const auto truth = partSizes (shape.labels, 5);
+  for (const bool short_limbs : {true, false})
+  {
+    std::vector<int> labels = shape.labels;
+    for (std::size_t i = 0; i < labels.size (); ++i)
+    {
+      const Eigen::Vector3f p = (*shape.cloud)[i].getVector3fMap ();
+      const bool near_leg = std::abs (std::abs (p.x ()) - 0.8f) < 0.25f &&
+                            std::abs (std::abs (p.y ()) - 0.45f) < 0.25f;
+      if (short_limbs && shape.labels[i] > 0 && p.z () > -0.4f)
+        labels[i] = 0;
+      if (!short_limbs && shape.labels[i] == 0 && near_leg && p.z () < 0.0f)
+        labels[i] = 1 + (p.x () > 0.0f ? 2 : 0) + (p.y () > 0.0f ? 1 : 0);
+    }
+    ASSERT_GT (sdau_test::randIndexError (labels, shape.labels), 0.05);
+    const LimbBoundaryStats stats = refineLimbBoundaries (graph, spacing, 30.0, 0.5, labels);
+    EXPECT_EQ (stats.limbs, 4u) << short_limbs;
+    EXPECT_EQ (stats.moved, 4u) << short_limbs;
+    EXPECT_LT (sdau_test::randIndexError (labels, shape.labels), 0.03) << short_limbs;
+    const auto found = partSizes (labels, 5);
+    for (int leg = 1; leg < 5; ++leg)
+      EXPECT_NEAR (double (found[leg]), double (truth[leg]), 0.1 * truth[leg]) << leg;
+  }
+}
+
+TEST (SDAUSteps, LimbBoundariesKeepBallsAndInnerParts)
+{
+  // A ball on a box keeps its boundary to within about a ring (2 spacings): its rings narrow
+  // from the equator to the box and widen on it; kNN arcs from the ball's lower cap to the
+  // box top widen the rings a little early. The middle of three capsules in a row has two
+  // neighbours, so it is no limb, and the fat ends narrow into it: nothing moves.
+  const auto ball = sdau_test::sampleUnion (
+      {sdau_test::Part::box ({0, 0, 0}, {1.0, 1.0, 0.2}),
+       sdau_test::Part::capsule ({0, 0, 0.5}, {0, 0, 0.5}, 0.4)},
+      6000, 3, 0.01);
+  const auto chain = sdau_test::sampleUnion (
+      {sdau_test::Part::capsule ({-1.5, 0, 0}, {-0.5, 0, 0}, 0.3),
+       sdau_test::Part::capsule ({-0.5, 0, 0}, {0.5, 0, 0}, 0.1),
+       sdau_test::Part::capsule ({0.5, 0, 0}, {1.5, 0, 0}, 0.3)},
+      6000, 3, 0.01);
+  for (const auto* shape : {&ball, &chain})
+  {
+    const Knn k = knn (shape->cloud, 20);
+    std::vector<int> labels = shape->labels;
+    const LimbBoundaryStats stats = refineLimbBoundaries (
+        buildKnnGraph (k.nn, k.d2, 0.0), meanSpacing (k.nn, k.d2), 30.0, 0.5, labels);
+    if (shape == &ball)
+    {
+      const double found = double (partSizes (labels, 2)[1]), truth = double (partSizes (shape->labels, 2)[1]);
+      EXPECT_NEAR (found, truth, 0.2 * truth);
+    }
+    else
+    {
+      EXPECT_EQ (stats.limbs, 2u);
+      EXPECT_EQ (stats.moved, 0u);
+      EXPECT_EQ (labels, shape->labels);
+    }
+  }
 }

@@ -42,6 +42,8 @@ namespace pcl
   *  - sharp concave folds of the normals count as concave points (setFoldAngle,
   *    sdau/crease_folds.h): arcs across a sharp crease otherwise leave holes in the concave
   *    band of the cubic fit;
+  *  - under heavy noise a limb's boundary moves to where its cross-section widens into
+  *    the body (setLimbWindowFactor, sdau/limb_boundaries.h): noise blurs the crease;
   *  - adjacent regions whose shared boundary is not concave are merged, and regions
   *    below a minimum size are folded into their neighbours (sdau/region_merging.h).
   *
@@ -267,6 +269,20 @@ public:
   double
   getFoldAngle () const { return fold_angle_; }
 
+  /** \brief Limb boundaries by cross-section (beyond the paper), applied under heavy noise
+    * only (median k_p > 0.05, see setNoiseNeighbourFactor): noise blurs the crease where a
+    * limb (a part with one neighbour) meets the body, and the minima rule stops the limb
+    * short of it. Walking rings of geodesic distance from the limb's tip, the boundary moves
+    * to the first ring 1.5 times wider than the limb's median ring, searched within this
+    * many spacings of the old boundary (sdau/limb_boundaries.h). Tubes only: a part whose
+    * rings keep growing (a ball) stays as it is. Default 30; 0 disables. On clean clouds the
+    * crease is sharper than the rings, so the rule is off there. */
+  void
+  setLimbWindowFactor (double spacings) { limb_window_factor_ = spacings; }
+
+  double
+  getLimbWindowFactor () const { return limb_window_factor_; }
+
   /** \brief Parts below this fraction of the points are merged into a neighbour
     * (default 0.01). */
   void
@@ -386,6 +402,7 @@ private:
   double variation_threshold_ = 0.34;
   double merge_concave_fraction_ = 0.55;
   double fold_angle_ = 40.0;
+  double limb_window_factor_ = 30.0;
   double min_part_fraction_ = 0.01;
   unsigned int threads_ = 1;
   int noise_neighbour_factor_ = 8;

@@ -65,11 +65,11 @@ pcl::SDAUSegmentation<PointT>::validate () const
   if (!(concavity_threshold_ > 0.0) || !(concave_penalty_ >= 0.0) || !(noise_factor_ >= 0.0) || !(variation_threshold_ > 0.0) ||
       !(geodesic_persistence_ >= 0.0 && geodesic_persistence_ <= 1.0) ||
       !(merge_concave_fraction_ >= 0.0 && merge_concave_fraction_ <= 1.0) ||
-      !(fold_angle_ >= 0.0 && fold_angle_ < 180.0) ||
+      !(fold_angle_ >= 0.0 && fold_angle_ < 180.0) || !(limb_window_factor_ >= 0.0) ||
       !(min_part_fraction_ >= 0.0 && min_part_fraction_ < 1.0))
   {
     PCL_ERROR ("%s thresholds out of range (concavity and variation > 0; persistence and merge "
-               "fraction in [0, 1]; fold angle in [0, 180); minimum part fraction in [0, 1))\n",
+               "fraction in [0, 1]; fold angle in [0, 180); limb window >= 0; minimum part fraction in [0, 1))\n",
                where);
     return false;
   }
@@ -253,6 +253,7 @@ pcl::SDAUSegmentation<PointT>::segment (std::vector<pcl::PointIndices>& parts)
   par.core_marker = core_marker_;
   par.merge_concave_fraction = merge_concave_fraction_;
   par.fold_angle = fold_angle_;
+  par.limb_window_factor = limb_window_factor_;
   par.min_part_fraction = min_part_fraction_;
   par.threads = threads_;
   par.noise_neighbour_factor = noise_neighbour_factor_;

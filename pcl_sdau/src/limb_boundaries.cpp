@@ -1,0 +1,188 @@
+/*
+ * SPDX-License-Identifier: BSD-3-Clause
+ */
+#include <pcl/segmentation/sdau/limb_boundaries.h>
+
+#include <pcl/decomp/dijkstra.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace pcl
+{
+namespace sdau
+{
+namespace
+{
+// Nodes of label `from` among `nodes` not connected to `keep` through `from` become `to`.
+void
+keepPieceWith (const pcl::decomp::CsrGraph& graph, const std::vector<pcl::index_t>& nodes,
+               pcl::index_t keep, int from, int to, std::vector<char>& seen,
+               std::vector<int>& labels)
+{
+  std::vector<pcl::index_t> stack{keep}, reached{keep};
+  seen[keep] = 1;
+  while (!stack.empty ())
+  {
+    const pcl::index_t u = stack.back ();
+    stack.pop_back ();
+    for (auto arc = graph.begin (u); arc < graph.end (u); ++arc)
+    {
+      const pcl::index_t v = graph.target (arc);
+      if (!seen[v] && labels[v] == from)
+      {
+        seen[v] = 1;
+        stack.push_back (v);
+        reached.push_back (v);
+      }
+    }
+  }
+  for (const auto v : nodes)
+    if (labels[v] == from && !seen[v])
+      labels[v] = to;
+  for (const auto v : reached)
+    seen[v] = 0;
+}
+
+// Percentile q of values (reordered).
+double
+percentile (std::vector<double>& values, double q)
+{
+  const auto k = static_cast<std::size_t> (q * static_cast<double> (values.size () - 1));
+  std::nth_element (values.begin (), values.begin () + k, values.end ());
+  return values[k];
+}
+} // namespace
+
+LimbBoundaryStats
+refineLimbBoundaries (const pcl::decomp::CsrGraph& graph, double spacing, double window_factor,
+                      double tolerance, std::vector<int>& labels)
+{
+  LimbBoundaryStats stats;
+  const std::size_t n = graph.numNodes ();
+  if (n == 0 || labels.size () != n || !(spacing > 0.0) || !(window_factor > 0.0) ||
+      *std::min_element (labels.begin (), labels.end ()) < 0)
+    return stats;
+  const int parts = *std::max_element (labels.begin (), labels.end ()) + 1;
+
+  // One pass: the single neighbour of every part (-2: several) and its boundary points.
+  std::vector<int> neighbour (parts, -1);
+  std::vector<std::vector<pcl::index_t>> boundary (parts);
+  for (std::size_t u = 0; u < n; ++u)
+  {
+    const int a = labels[u];
+    for (auto arc = graph.begin (u); arc < graph.end (u); ++arc)
+    {
+      const int l = labels[graph.target (arc)];
+      if (l == a)
+        continue;
+      neighbour[a] = neighbour[a] == -1 || neighbour[a] == l ? l : -2;
+      if (boundary[a].empty () || boundary[a].back () != static_cast<pcl::index_t> (u))
+        boundary[a].push_back (static_cast<pcl::index_t> (u));
+    }
+  }
+
+  const double ring = 2.0 * spacing, window = window_factor * spacing;
+  pcl::decomp::DijkstraSearch search (graph);
+  std::vector<char> seen (n, 0);
+  for (int a = 0; a < parts; ++a)
+  {
+    const int b = neighbour[a];
+    if (b < 0)
+      continue;
+    // A move of an earlier limb changes this part only when this part was its body.
+    bool still_limb = !boundary[a].empty ();
+    for (const auto u : boundary[a])
+      for (auto arc = graph.begin (u); arc < graph.end (u) && still_limb; ++arc)
+        still_limb = labels[u] == a &&
+                     (labels[graph.target (arc)] == a || labels[graph.target (arc)] == b);
+    if (!still_limb)
+      continue;
+    ++stats.limbs;
+
+    // The tip: the limb's point farthest from its boundary.
+    pcl::decomp::DijkstraSearch::Options inside;
+    inside.arc_filter = [&labels, a] (pcl::index_t, pcl::index_t to) { return labels[to] == a; };
+    search.run (boundary[a], inside);
+    pcl::index_t tip = -1;
+    double length = 0.0;
+    for (const auto v : search.settled ())
+      if (search.distance (v) > length)
+      {
+        length = search.distance (v);
+        tip = v;
+      }
+    if (tip < 0 || length < 4.0 * ring)
+      continue;
+
+    // Points per ring of geodesic distance from the tip, through the limb and its body.
+    pcl::decomp::DijkstraSearch::Options both;
+    both.max_distance = length + window;
+    both.arc_filter = [&labels, a, b] (pcl::index_t, pcl::index_t to) {
+      return labels[to] == a || labels[to] == b;
+    };
+    search.run ({tip}, both);
+    const auto rings = static_cast<std::size_t> (both.max_distance / ring) + 2;
+    std::vector<double> count (rings, 0.0), smooth (rings, 0.0);
+    for (const auto v : search.settled ())
+      count[static_cast<std::size_t> (search.distance (v) / ring)] += 1.0;
+    for (std::size_t i = 1; i + 1 < rings; ++i)
+      smooth[i] = (count[i - 1] + count[i] + count[i + 1]) / 3.0;
+
+    // The limb's perimeter: the median ring of its far 70 % (the tip's cap left out). Only
+    // tubes have one (noise and a bulge let the rings vary by up to 2x); rings that keep
+    // growing (a cone, a ball seen from its pole) leave the part as it is.
+    const auto first = static_cast<std::size_t> (0.3 * length / ring);
+    const auto last = static_cast<std::size_t> (length / ring);
+    if (last < first + 3)
+      continue;
+    std::vector<double> own (smooth.begin () + first, smooth.begin () + last);
+    const double perimeter = percentile (own, 0.5);
+    if (percentile (own, 0.8) > 2.0 * percentile (own, 0.2))
+      continue;
+
+    // The boundary: the first of two rings wider than the perimeter, from half the limb's
+    // length (or a window before its end) to a window beyond it. The last ring is partial.
+    const auto from = static_cast<std::size_t> (std::max (0.5 * length, length - window) / ring);
+    const auto to = static_cast<std::size_t> (both.max_distance / ring) - 1;
+    std::size_t cut = 0;
+    for (std::size_t i = std::max<std::size_t> (from, 1); i + 1 < to && cut == 0; ++i)
+      if (smooth[i] > (1.0 + tolerance) * perimeter && smooth[i + 1] > (1.0 + tolerance) * perimeter)
+        cut = i;
+    if (cut == 0)
+      continue;
+    const double limit = static_cast<double> (cut) * ring;
+
+    const std::vector<pcl::index_t> touched = search.settled ();
+    std::size_t changed = 0;
+    for (const auto v : touched)
+    {
+      const int want = search.distance (v) < limit ? a : b;
+      changed += labels[v] != want;
+      labels[v] = want;
+    }
+    if (changed == 0)
+      continue;
+    // Both parts stay in one piece: the limb around its tip, the body around its farthest
+    // reached point.
+    keepPieceWith (graph, touched, tip, a, b, seen, labels);
+    pcl::index_t body = -1;
+    for (auto it = touched.rbegin (); it != touched.rend () && body < 0; ++it)
+      if (labels[*it] == b)
+        body = *it;
+    if (body >= 0)
+    {
+      std::vector<pcl::index_t> nodes_b;
+      for (std::size_t u = 0; u < n; ++u)
+        if (labels[u] == b)
+          nodes_b.push_back (static_cast<pcl::index_t> (u));
+      keepPieceWith (graph, nodes_b, body, b, a, seen, labels);
+    }
+    ++stats.moved;
+    stats.changed += changed;
+  }
+  return stats;
+}
+
+} // namespace sdau
+} // namespace pcl
