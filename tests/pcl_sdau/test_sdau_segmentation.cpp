@@ -228,7 +228,31 @@ TEST (SDAUSegmentation, OnePercentNoiseTableKeepsItsParts)
   const Result r = segment (shape.cloud);
   EXPECT_EQ (r.parts, 5u);
   EXPECT_EQ (bigParts (r.labels), 5u);
-  EXPECT_LT (sdau_test::randIndexError (r.labels, shape.labels), 0.12);
+  // Before the limb boundaries (setLimbWindowFactor) 0.074: the legs stopped short.
+  EXPECT_LT (sdau_test::randIndexError (r.labels, shape.labels), 0.05)
+      << confusion (r.labels, shape.labels);
+}
+
+TEST (SDAUSegmentation, OnePercentNoiseLegsReachTheTop)
+{
+  // Noise blurs the crease where a leg meets the top and the minima rule stops the legs
+  // short of it: a quarter to a third of each leg went to the top. The limb boundaries
+  // move to where the cross-section widens.
+  const auto shape = sdau_test::sampleUnion (sdau_test::tableParts (), 8000, 2, 0.01);
+  for (const double window : {0.0, 30.0})
+  {
+    pcl::SDAUSegmentation<pcl::PointXYZ> sdau;
+    sdau.setInputCloud (shape.cloud);
+    sdau.setLimbWindowFactor (window);
+    std::vector<pcl::PointIndices> parts;
+    sdau.segment (parts);
+    EXPECT_EQ (parts.size (), 5u) << window;
+    const double error = sdau_test::randIndexError (sdau.getPointLabels (), shape.labels);
+    if (window > 0.0)
+      EXPECT_LT (error, 0.05) << confusion (sdau.getPointLabels (), shape.labels);
+    else
+      EXPECT_GT (error, 0.08);
+  }
 }
 
 TEST (SDAUSegmentation, EveryPointLabelledOnceAndPartsConsistent)
