@@ -19,7 +19,8 @@ pcl::Indices
 findGeodesicExtremities (const pcl::decomp::CsrGraph& graph, int num_sources,
                          double min_persistence, std::size_t min_component_size,
                          std::vector<double>& field,
-                         const std::vector<pcl::index_t>* node_order)
+                         const std::vector<pcl::index_t>* node_order,
+                         double min_absolute_persistence)
 {
   const std::size_t n = graph.numNodes ();
   field.assign (n, 0.0);
@@ -104,7 +105,7 @@ findGeodesicExtremities (const pcl::decomp::CsrGraph& graph, int num_sources,
     // Keep only this component's maxima above the threshold.
     auto first = std::remove_if (found.begin (), found.end (), [&] (const auto& f) {
       return component[std::get<2> (f)] == static_cast<pcl::index_t> (c) &&
-             std::get<0> (f) < min_persistence * range;
+             std::get<0> (f) < std::max (min_persistence * range, min_absolute_persistence);
     });
     found.erase (first, found.end ());
   }

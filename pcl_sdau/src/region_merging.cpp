@@ -63,7 +63,7 @@ regionAdjacency (const pcl::decomp::CsrGraph& graph, const std::vector<char>& co
 int
 mergeNonConcaveRegions (const pcl::decomp::CsrGraph& graph, const std::vector<char>& concave,
                         double max_concave_fraction, std::size_t min_arcs,
-                        std::vector<int>& labels)
+                        std::vector<int>& labels, double min_boundary_share)
 {
   int k = renumberRegions (labels);
   if (k <= 1 || max_concave_fraction <= 0.0)
@@ -75,11 +75,17 @@ mergeNonConcaveRegions (const pcl::decomp::CsrGraph& graph, const std::vector<ch
     adjacent[p.first.first][p.first.second] = p.second;
     adjacent[p.first.second][p.first.first] = p.second;
   }
+  // Boundary arcs per region (to all other regions), for the share test.
+  std::vector<std::size_t> boundary (k, 0);
+  for (int a = 0; a < k; ++a)
+    for (const auto& nb : adjacent[a])
+      boundary[a] += nb.second.arcs;
   using Entry = std::tuple<double, int, int>; // concave fraction, a, b
   std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> heap;
   auto consider = [&] (int a, int b) {
     const BoundaryStats& s = adjacent[a][b];
-    if (s.arcs < min_arcs)
+    if (s.arcs < min_arcs ||
+        double (s.arcs) < min_boundary_share * double (std::min (boundary[a], boundary[b])))
       return;
     const double f = double (s.concave) / double (s.arcs);
     if (f < max_concave_fraction)
@@ -103,6 +109,7 @@ mergeNonConcaveRegions (const pcl::decomp::CsrGraph& graph, const std::vector<ch
       continue; // stale entry
     // Keep a, fold b's boundaries into it.
     alive[b] = 0;
+    boundary[a] = boundary[a] + boundary[b] - 2 * it->second.arcs;
     sets.unite (a, b);
     adjacent[a].erase (b);
     for (const auto& nb : adjacent[b])

@@ -14,6 +14,8 @@
 #include <pcl/segmentation/sdau/region_merging.h>
 #include <pcl/segmentation/sdau/thread_count.h>
 
+#include <pcl/decomp/dijkstra.h>
+
 #include <pcl/features/cubic_curvature_estimation.h>
 #include <pcl/features/normal_3d.h>
 #include <pcl/search/kdtree.h>
@@ -56,6 +58,112 @@ public:
 private:
   std::chrono::steady_clock::time_point last_, first_;
 };
+
+// Thickness of the point layer: the root of the median smallest eigenvalue of the kNN
+// covariances (k_p times the covariance trace), i.e. the spread of the points across the
+// surface they sample, a measure of the noise sigma (it reads low when sigma exceeds the
+// neighbourhood radius).
+double
+layerThickness (const pcl::PointCloud<pcl::PointXYZ>& points,
+                const std::vector<pcl::Indices>& neighbours, const std::vector<float>& variation,
+                unsigned int threads)
+{
+  const auto n = static_cast<std::ptrdiff_t> (std::min (neighbours.size (), variation.size ()));
+  if (n == 0)
+    return 0.0;
+  std::vector<double> smallest (n, 0.0);
+#pragma omp parallel for num_threads (threads) schedule (static)
+  for (std::ptrdiff_t i = 0; i < n; ++i)
+  {
+    const pcl::Indices& nb = neighbours[i];
+    if (nb.empty ())
+      continue;
+    Eigen::Vector3d sum = Eigen::Vector3d::Zero ();
+    double sum2 = 0.0;
+    for (const auto q : nb)
+    {
+      const Eigen::Vector3d d =
+          (points[q].getVector3fMap () - points[i].getVector3fMap ()).cast<double> ();
+      sum += d;
+      sum2 += d.squaredNorm ();
+    }
+    const double m = static_cast<double> (nb.size ());
+    const double trace = std::max (0.0, sum2 / m - (sum / m).squaredNorm ());
+    smallest[i] = variation[i] * trace;
+  }
+  std::nth_element (smallest.begin (), smallest.begin () + n / 2, smallest.end ());
+  return std::sqrt (smallest[n / 2]);
+}
+
+// The noise caps of tips: the points connected to a tip through points whose field value is
+// within depth of the tip's (the extremity cannot be told from the tip at that noise floor).
+std::vector<char>
+noiseCaps (const pcl::decomp::CsrGraph& graph, const std::vector<double>& field,
+           const pcl::Indices& tips, double depth)
+{
+  std::vector<char> cap (graph.numNodes (), 0);
+  std::vector<pcl::index_t> stack;
+  for (const auto t : tips)
+  {
+    const double level = field[t] - depth;
+    // A node in an earlier tip's cap may belong to this one too: each cap is walked on its own.
+    std::vector<pcl::index_t> visited{t};
+    stack.assign (1, t);
+    cap[t] |= 2;
+    while (!stack.empty ())
+    {
+      const pcl::index_t u = stack.back ();
+      stack.pop_back ();
+      for (pcl::index_t a = graph.begin (u); a < graph.end (u); ++a)
+      {
+        const pcl::index_t v = graph.target (a);
+        if (!(cap[v] & 2) && field[v] >= level)
+        {
+          cap[v] |= 2;
+          visited.push_back (v);
+          stack.push_back (v);
+        }
+      }
+    }
+    for (const auto v : visited)
+      cap[v] = 1;
+  }
+  return cap;
+}
+
+// Heavy noise: a marker whose region came out smaller than min_size points was trapped by
+// noise in the curvature around it (tips are often outliers off the surface). The fits see
+// the surface at their radius, so the marker stands for the points within that graph
+// distance: they become part of its seed (the growth enters them at no cost). Returns
+// whether a marker was reseeded (the caller grows again).
+bool
+reseedTrappedMarkers (const pcl::decomp::CsrGraph& graph, const pcl::Indices& markers,
+                      const std::vector<int>& labels, std::size_t min_size, double radius,
+                      std::vector<float>& cost)
+{
+  std::vector<std::size_t> size;
+  for (const int l : labels)
+    if (l >= 0)
+    {
+      if (static_cast<std::size_t> (l) >= size.size ())
+        size.resize (l + 1, 0);
+      ++size[l];
+    }
+  pcl::decomp::DijkstraSearch search (graph);
+  pcl::decomp::DijkstraSearch::Options bounded;
+  bounded.max_distance = radius;
+  bool reseeded = false;
+  for (const auto m : markers)
+  {
+    if (labels[m] < 0 || size[labels[m]] >= min_size)
+      continue;
+    search.run ({m}, bounded);
+    for (const auto v : search.settled ())
+      cost[v] = 0.0f;
+    reseeded = true;
+  }
+  return reseeded;
+}
 
 // Markers closer than distance to an earlier one are dropped.
 pcl::Indices
@@ -115,14 +223,18 @@ runPipeline (const pcl::PointCloud<pcl::PointXYZ>& points,
     std::nth_element (kp.begin (), kp.begin () + kp.size () / 2, kp.end ());
     res.noise_level = std::max (0.0f, kp[kp.size () / 2]);
   }
+  const bool heavy_noise = res.noise_level > 0.05;
+  if (heavy_noise)
+    res.noise_thickness = layerThickness (points, neighbours, res.variation, threads);
   // Heavy noise (sigma near the spacing; clean samples stay below 0.005, 0.1 % noise below
   // 0.02) drowns the shape in k-neighbourhoods: k_p ~ (sigma / h)^2. Normals and the cubic
   // fit then use wider neighbourhoods, which divide the curvature noise by about the cube
   // of the radius ratio; the graph, the contour and the growth keep the k neighbours.
   const std::vector<pcl::Indices>* fit = &neighbours;
+  double fit_radius = 0.0; // median radius of the wide fits (heavy noise only)
   std::vector<pcl::Indices> wide;
   res.fit_neighbours = neighbours.empty () ? 0 : static_cast<int> (neighbours[0].size ());
-  if (par.noise_neighbour_factor > 1 && res.noise_level > 0.05 && !neighbours.empty ())
+  if (par.noise_neighbour_factor > 1 && heavy_noise && !neighbours.empty ())
   {
     const int k_wide = static_cast<int> (std::min<std::size_t> (
         n, static_cast<std::size_t> (par.noise_neighbour_factor) * neighbours[0].size ()));
@@ -130,13 +242,19 @@ runPipeline (const pcl::PointCloud<pcl::PointXYZ>& points,
     pcl::search::KdTree<pcl::PointXYZ> tree;
     tree.setInputCloud (shared);
     wide.resize (n);
+    std::vector<float> radius (n, 0.0f);
 #pragma omp parallel num_threads (threads)
     {
       std::vector<float> d2;
 #pragma omp for schedule (static)
       for (std::ptrdiff_t t = 0; t < static_cast<std::ptrdiff_t> (n); ++t)
+      {
         tree.nearestKSearch ((*shared)[t], k_wide, wide[t], d2);
+        radius[t] = d2.empty () ? 0.0f : std::sqrt (d2.back ());
+      }
     }
+    std::nth_element (radius.begin (), radius.begin () + n / 2, radius.end ());
+    fit_radius = radius[n / 2];
     fit = &wide;
     res.fit_neighbours = k_wide;
   }
@@ -236,11 +354,28 @@ runPipeline (const pcl::PointCloud<pcl::PointXYZ>& points,
       std::vector<double> field;
       const auto min_component = static_cast<std::size_t> (
           std::max (10.0, par.min_part_fraction * static_cast<double> (n)));
+      // Path lengths over a noisy layer are noisy: on the test shapes with 1 % noise, maxima
+      // made by noise rose up to 2.4 layer thicknesses above their saddles, real tips 6 or
+      // more (table corners; limbs 9 and more). Heavy noise sets a floor of 4 thicknesses.
+      const double tip_floor = heavy_noise ? 4.0 * res.noise_thickness : 0.0;
       const pcl::Indices tips = findGeodesicExtremities (
           res.graph, par.geodesic_sources, par.geodesic_persistence, min_component, field,
-          par.scan_order);
+          par.scan_order, tip_floor);
       // Geodesic tips first: they are 3D extremities, view-independent.
       markers.insert (markers.begin (), tips.begin (), tips.end ());
+      if (heavy_noise && !tips.empty ())
+      {
+        // Under heavy noise the hull of the projection is a band of outliers: it breaks into
+        // several clusters at a tip, 0.15 to 0.37 apart on the test shapes (beyond the fusion
+        // distance D_th, 0.15), each a marker that splits the limb. Their field values are
+        // within the noise floor of the tip's (at most 0.065 below, floor 0.08; a marker on a
+        // limb whose tip the field missed was 0.18 below): a contour marker in a tip's noise
+        // cap is that tip.
+        const std::vector<char> cap = noiseCaps (res.graph, field, tips, tip_floor);
+        markers.erase (std::remove_if (markers.begin () + tips.size (), markers.end (),
+                                       [&] (pcl::index_t m) { return cap[m] != 0; }),
+                       markers.end ());
+      }
       if (par.core_marker && !tips.empty ())
       {
         // The most central point (minimum of the field) seeds the core the limbs hang on.
@@ -258,6 +393,8 @@ runPipeline (const pcl::PointCloud<pcl::PointXYZ>& points,
   res.markers = markers;
 
   // 8. Region growing by the minima rule.
+  const auto min_size = static_cast<std::size_t> (
+      std::max (1.0, std::round (par.min_part_fraction * static_cast<double> (n))));
   std::vector<float> k2 (n), mean (n);
   for (std::size_t i = 0; i < n; ++i)
   {
@@ -279,7 +416,7 @@ runPipeline (const pcl::PointCloud<pcl::PointXYZ>& points,
   // Sharp concave folds close the holes that arcs across a crease's wedge leave in the
   // concave band: they count as the deepest concave points. Heavy noise (the gate of the
   // wide fits) folds normals everywhere, so the rule is off there.
-  if (par.fold_angle > 0.0 && !(res.noise_level > 0.05))
+  if (par.fold_angle > 0.0 && !heavy_noise)
   {
     const std::vector<char> fold = findConcaveFolds (points, res.normals, res.graph, par.fold_angle);
     const auto deepest = static_cast<float> (-10.0 * threshold / unit);
@@ -299,15 +436,22 @@ runPipeline (const pcl::PointCloud<pcl::PointXYZ>& points,
         cost[i] = static_cast<float> (
             1.0 + par.concave_penalty * std::min (10.0, -k2[i] * unit / threshold));
     growRegions (res.graph, mean, std::vector<char> (), markers, res.labels, cost);
+    // Heavy noise: the wide fits' curvature can ring a tip with noise-concave points (95 % of
+    // the 60 nearest at the humanoid's left hand), and the torso's front took the arm.
+    if (heavy_noise && fit_radius > 0.0 &&
+        reseedTrappedMarkers (res.graph, markers, res.labels, min_size, fit_radius, cost))
+      growRegions (res.graph, mean, std::vector<char> (), markers, res.labels, cost);
   }
   else
     growRegions (res.graph, mean, stop, markers, res.labels);
   res.timings.growing = clock.lap ();
 
-  const auto min_size = static_cast<std::size_t> (
-      std::max (1.0, std::round (par.min_part_fraction * static_cast<double> (n))));
   mergeSmallRegions (res.graph, min_size, res.labels);
-  mergeNonConcaveRegions (res.graph, concave, par.merge_concave_fraction, 3, res.labels);
+  // Heavy noise: long arcs bridge narrow gaps. The legs of the generated humanoid touched
+  // across the crotch in 25 arcs (4 % of either leg's boundary, 0.48 concave): pairs sharing
+  // less than 10 % of the smaller region's boundary only touch.
+  mergeNonConcaveRegions (res.graph, concave, par.merge_concave_fraction, 3, res.labels,
+                          heavy_noise ? 0.1 : 0.0);
   mergeSmallRegions (res.graph, min_size, res.labels);
   res.timings.merging = clock.lap ();
   res.timings.total = clock.total ();

@@ -4,6 +4,8 @@
 #include "cloud_fixtures.h"
 
 #include <pcl/decomp/label_io.h>
+#include <pcl/segmentation/sdau/geodesic_extremities.h>
+#include <pcl/segmentation/sdau/region_merging.h>
 #include <pcl/segmentation/sdau_segmentation.h>
 
 #include <pcl/io/pcd_io.h>
@@ -124,8 +126,11 @@ TEST (SDAUSegmentation, LightNoiseKeepsTheParts)
   expectPartsWithNoise (0.001);
 }
 
-// Known failure at 1 % (sigma about one spacing): table 5 parts but 1-RI 0.100 (the legs'
-// tops go to the top), star 7 parts (arms cut across), humanoid 6 parts but 1-RI 0.174.
+// Known failure at 1 % (sigma about one spacing): the part counts are right (table 5, star 5,
+// humanoid 6, every true part the majority of its own part), the boundaries not: 1-RI table
+// 0.100 (the legs' tops go to the top), star 0.072 (the arms' roots go to the body),
+// humanoid 0.088. Before the heavy-noise marker rules: star 7 parts (0.102), humanoid 6 parts
+// with the left arm inside the body and a leg in two (0.174).
 TEST (SDAUSegmentation, DISABLED_HeavyNoiseKeepsTheParts)
 {
   expectPartsWithNoise (0.01);
@@ -169,11 +174,11 @@ TEST (SDAUSegmentation, GeneratedSamples)
     GTEST_SKIP () << "no generated samples in " << SHAPE_DECOMP_SAMPLES_DIR;
 }
 
-// Known failure: with 1 % noise (sigma about one spacing) the wider fits of heavy noise bring
-// the table to its 5 parts (1-RI 0.074, from 12 parts and 0.59), but the star still comes out
-// in 10 parts (1-RI 0.102, from 18 and 0.192) and the humanoid in 5 (0.147, from 7 and 0.213).
-// The wide fits (radius about the legs' radius) blur the creases: the legs' tops go to the
-// body and arms are cut where noise concavities pile up. Tried without success (global
+// Known failure: with 1 % noise (sigma about one spacing) the part counts are right (table 5,
+// 1-RI 0.074; star 5, 0.060; humanoid 6, 0.112: OnePercentNoiseSamplesKeepTheirPartCounts),
+// the boundaries not: the wide fits (radius about the legs' radius) blur the creases, the
+// legs' tops go to the body. Before the heavy-noise marker rules the star came out in 10
+// parts (0.102) and the humanoid in 5 (0.147, the legs merged). Tried without success (global
 // settings; docs/BENCHMARKS.md): concave penalty 5 or 50, noise factor 0.3 or 1, merge
 // threshold 0.7, geodesic markers only (star 5 parts at persistence 0.1 but 1-RI 0.063 to
 // 0.072), MLS smoothing of the positions before the fits.
@@ -229,6 +234,146 @@ TEST (SDAUSegmentation, OnePercentNoiseTableKeepsItsParts)
   EXPECT_EQ (r.parts, 5u);
   EXPECT_EQ (bigParts (r.labels), 5u);
   EXPECT_LT (sdau_test::randIndexError (r.labels, shape.labels), 0.12);
+}
+
+namespace
+{
+// True parts whose largest found part holds more of that true part than of any other: each
+// such part was found as a part of its own (not fused into another, not split in halves).
+int
+partsFound (const std::vector<int>& found, const std::vector<int>& truth)
+{
+  std::map<int, std::map<int, std::size_t>> by_truth, by_found;
+  for (std::size_t i = 0; i < found.size () && i < truth.size (); ++i)
+  {
+    ++by_truth[truth[i]][found[i]];
+    ++by_found[found[i]][truth[i]];
+  }
+  auto largest = [] (const std::map<int, std::size_t>& m) {
+    int best = -1;
+    std::size_t count = 0;
+    for (const auto& e : m)
+      if (e.second > count)
+      {
+        count = e.second;
+        best = e.first;
+      }
+    return best;
+  };
+  int n = 0;
+  for (const auto& t : by_truth)
+    n += largest (by_found[largest (t.second)]) == t.first;
+  return n;
+}
+} // namespace
+
+// Heavy noise (1 %, sigma about one spacing) makes maxima of the geodesic field and splits the
+// hull of the projection into several markers per tip: before the noise floor of the tips and
+// the noise caps the star came out in 6 to 8 parts on these four clouds (1-RI 0.111 on
+// average; now 0.085), its body in halves and its arms cut at duplicate markers.
+TEST (SDAUSegmentation, HeavyNoiseStarHasFivePartsOnEveryCloud)
+{
+  double sum = 0.0;
+  for (int seed = 1; seed <= 4; ++seed)
+  {
+    const auto shape = sdau_test::sampleUnion (sdau_test::starParts (), 8000, seed, 0.01);
+    const Result r = segment (shape.cloud);
+    EXPECT_EQ (r.parts, 5u) << seed << confusion (r.labels, shape.labels);
+    EXPECT_EQ (bigParts (r.labels), 5u) << seed;
+    // Seed 4: one arm's root and the body share a part as large as the arm's own.
+    EXPECT_GE (partsFound (r.labels, shape.labels), 4) << seed;
+    sum += sdau_test::randIndexError (r.labels, shape.labels);
+  }
+  EXPECT_LT (sum / 4.0, 0.1);
+}
+
+TEST (SDAUSegmentation, HeavyNoiseHumanoidFindsEveryLimb)
+{
+  // Before the reseeding of trapped markers the left hand's marker sat in a ring of
+  // noise-concave points and the torso's region took the arm (5 parts found of 6).
+  const auto shape = sdau_test::sampleUnion (sdau_test::humanoidParts (), 8000, 2, 0.01);
+  const Result r = segment (shape.cloud);
+  const std::string table = confusion (r.labels, shape.labels);
+  EXPECT_EQ (r.parts, 6u) << table;
+  EXPECT_EQ (partsFound (r.labels, shape.labels), 6) << table;
+  EXPECT_LT (sdau_test::randIndexError (r.labels, shape.labels), 0.1) << table;
+}
+
+TEST (SDAUSegmentation, OnePercentNoiseSamplesKeepTheirPartCounts)
+{
+  // Before the heavy-noise marker rules: star 10 parts, humanoid 5 (its legs merged).
+  const std::filesystem::path dir (SHAPE_DECOMP_SAMPLES_DIR);
+  const std::vector<std::pair<std::string, std::size_t>> shapes{
+      {"table", 5}, {"star", 5}, {"humanoid", 6}};
+  for (const auto& [name, expected] : shapes)
+  {
+    const auto pcd = dir / (name + "_cloud_noise1.pcd"), truth = dir / (name + "_cloud.labels");
+    if (!std::filesystem::exists (pcd) || !std::filesystem::exists (truth))
+      GTEST_SKIP () << "no generated samples in " << dir;
+    sdau_test::LabelledCloud shape;
+    ASSERT_EQ (pcl::io::loadPCDFile (pcd.string (), *shape.cloud), 0);
+    std::string error;
+    ASSERT_TRUE (pcl::decomp::readLabels (truth.string (), shape.labels, error,
+                                          static_cast<long> (shape.cloud->size ())));
+    const Result r = segment (shape.cloud);
+    const std::string table = confusion (r.labels, shape.labels);
+    EXPECT_EQ (r.parts, expected) << name << table;
+    EXPECT_EQ (bigParts (r.labels), expected) << name;
+    EXPECT_EQ (partsFound (r.labels, shape.labels), static_cast<int> (expected)) << name << table;
+    EXPECT_LT (sdau_test::randIndexError (r.labels, shape.labels), 0.12) << name << table;
+  }
+}
+
+TEST (SDAUSegmentation, GeodesicNoiseFloorDropsShallowTips)
+{
+  // A centre with three arms of 30 unit arcs and one of 3: the short arm's tip rises 1.5
+  // above the centre in the average geodesic distance (a tenth of the field's range).
+  std::vector<pcl::decomp::WeightedArc> arcs;
+  int next = 1;
+  for (const int length : {30, 30, 30, 3})
+  {
+    int previous = 0;
+    for (int i = 0; i < length; ++i, ++next)
+    {
+      arcs.push_back ({previous, next, 1.0});
+      previous = next;
+    }
+  }
+  const pcl::decomp::CsrGraph graph (next, arcs, true);
+  std::vector<double> field;
+  const pcl::Indices all = pcl::sdau::findGeodesicExtremities (graph, 4, 0.05, 10, field);
+  EXPECT_EQ (all.size (), 4u);
+  const pcl::Indices deep =
+      pcl::sdau::findGeodesicExtremities (graph, 4, 0.05, 10, field, nullptr, 2.0);
+  ASSERT_EQ (deep.size (), 3u);
+  for (const auto t : deep)
+    EXPECT_TRUE (t == 30 || t == 60 || t == 90) << t;
+}
+
+TEST (SDAUSegmentation, MergingSkipsPairsThatOnlyTouch)
+{
+  // Regions 0..9, 10..19, 20..29 on a chain with wide, concave boundaries between neighbours
+  // and one non-concave arc from region 0 to region 2: a touch, 1 of the 4 boundary arcs.
+  std::vector<pcl::decomp::WeightedArc> arcs;
+  for (int i = 0; i + 1 < 30; ++i)
+    arcs.push_back ({i, i + 1, 1.0});
+  for (const int b : {10, 20})
+    for (int d = 1; d <= 2; ++d)
+      arcs.push_back ({b - 1 - d, b + d, 1.0});
+  arcs.push_back ({0, 29, 1.0});
+  const pcl::decomp::CsrGraph graph (30, arcs, true);
+  std::vector<char> concave (30, 0);
+  for (const int b : {10, 20})
+    for (int d = -3; d <= 2; ++d)
+      concave[b + d] = 1;
+  std::vector<int> labels (30);
+  for (int i = 0; i < 30; ++i)
+    labels[i] = i / 10;
+  std::vector<int> touching = labels;
+  EXPECT_EQ (pcl::sdau::mergeNonConcaveRegions (graph, concave, 0.55, 1, touching), 2);
+  EXPECT_EQ (touching[0], touching[29]);
+  std::vector<int> kept = labels;
+  EXPECT_EQ (pcl::sdau::mergeNonConcaveRegions (graph, concave, 0.55, 1, kept, 0.5), 3);
 }
 
 TEST (SDAUSegmentation, EveryPointLabelledOnceAndPartsConsistent)

@@ -21,7 +21,8 @@ namespace sdau
   * from the component's first point), computed with DijkstraSearch. Protrusion tips are the
   * maxima of this field; they are found by 0-dimensional persistence of its super-level sets
   * (nodes in decreasing field order, merged with union-find): a maximum is kept when its
-  * persistence is at least min_persistence times the field's range on its component. Every
+  * persistence is at least min_persistence times the field's range on its component, and at
+  * least min_absolute_persistence (a noise floor in the units of the arc weights). Every
   * component larger than min_component_size also keeps its global maximum. Cost:
   * num_sources + 1 Dijkstra runs plus a sort, O(s (n + m) log n).
   * \param[in] graph the neighbourhood graph (arc weight = length)
@@ -34,13 +35,16 @@ namespace sdau
   *            takes a node farther than the best one so far while it updates the distances,
   *            so the order also picks the next source. A caller that renumbers its points
   *            (for locality) passes its original order to keep the result of that order.
+  * \param[in] min_absolute_persistence smallest persistence kept, in length units (default 0:
+  *            no floor). Noisy graphs have noisy path lengths, and so maxima made by noise.
   * \return the extremity nodes, by decreasing persistence (ties: smaller index first)
   */
 pcl::Indices
 findGeodesicExtremities (const pcl::decomp::CsrGraph& graph, int num_sources,
                          double min_persistence, std::size_t min_component_size,
                          std::vector<double>& field,
-                         const std::vector<pcl::index_t>* node_order = nullptr);
+                         const std::vector<pcl::index_t>* node_order = nullptr,
+                         double min_absolute_persistence = 0.0);
 
 } // namespace sdau
 } // namespace pcl

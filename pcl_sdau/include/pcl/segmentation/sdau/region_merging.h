@@ -20,17 +20,23 @@ namespace sdau
   * point is computed; pairs are merged greedily, the least concave boundary first, while that
   * fraction is below max_concave_fraction (statistics of merged pairs add up). Pairs sharing
   * fewer than min_arcs arcs are left alone: they touch at a point, not along a boundary.
+  * Under heavy noise the arcs are long and noise bridges narrow gaps, so a point contact
+  * brings dozens of arcs; min_boundary_share > 0 also leaves alone the pairs whose shared
+  * arcs are below that share of the smaller region's boundary arcs (all its arcs to other
+  * regions).
   * \param[in] graph neighbourhood graph
   * \param[in] concave per node, 1 for concave points (minimaRuleBoundary)
   * \param[in] max_concave_fraction in [0, 1]; 0 disables merging
   * \param[in] min_arcs smallest shared boundary considered
   * \param[in,out] labels region per node (>= 0); renumbered 0..k-1 by first appearance
+  * \param[in] min_boundary_share in [0, 1): smallest share of the smaller region's boundary
+  *            a pair must have (0, the default: no test)
   * \return the number of regions after merging
   */
 int
 mergeNonConcaveRegions (const pcl::decomp::CsrGraph& graph, const std::vector<char>& concave,
                         double max_concave_fraction, std::size_t min_arcs,
-                        std::vector<int>& labels);
+                        std::vector<int>& labels, double min_boundary_share = 0.0);
 
 /** \brief Merge every region smaller than min_size points into the adjacent region with
   * which it shares most arcs, smallest regions first. Regions with no neighbour (separate

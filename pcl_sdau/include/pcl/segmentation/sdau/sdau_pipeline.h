@@ -71,6 +71,9 @@ struct PipelineResults
   double spacing = 0.0;
   double concavity_threshold = 0.0; ///< the threshold used, after the noise adaptation
   double noise_level = 0.0;         ///< median normal variation k_p (noise estimate)
+  /// Heavy noise only (noise_level > 0.05): thickness of the point layer, the root of the
+  /// median smallest kNN covariance eigenvalue (0 otherwise)
+  double noise_thickness = 0.0;
   int fit_neighbours = 0;           ///< neighbours per point of the normals and cubic fit
   SDAUStageTimings timings;
 };
