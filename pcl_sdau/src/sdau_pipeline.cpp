@@ -354,9 +354,9 @@ runPipeline (const pcl::PointCloud<pcl::PointXYZ>& points,
       std::vector<double> field;
       const auto min_component = static_cast<std::size_t> (
           std::max (10.0, par.min_part_fraction * static_cast<double> (n)));
-      // Path lengths over a noisy layer are noisy: on the test shapes with 1 % noise, maxima
-      // made by noise rose up to 2.4 layer thicknesses above their saddles, real tips 6 or
-      // more (table corners; limbs 9 and more). Heavy noise sets a floor of 4 thicknesses.
+      // Path lengths over a noisy layer are noisy: on 27 test clouds with 1 % noise, maxima
+      // made by noise rose up to 3.3 layer thicknesses above their saddles, real tips 6 or
+      // more (the table's corners; limbs more). Heavy noise sets a floor of 4 thicknesses.
       const double tip_floor = heavy_noise ? 4.0 * res.noise_thickness : 0.0;
       const pcl::Indices tips = findGeodesicExtremities (
           res.graph, par.geodesic_sources, par.geodesic_persistence, min_component, field,
