@@ -7,6 +7,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
+#include <utility>
 
 namespace pcl
 {
@@ -55,19 +57,22 @@ percentile (std::vector<double>& values, double q)
 } // namespace
 
 LimbBoundaryStats
-refineLimbBoundaries (const pcl::decomp::CsrGraph& graph, double spacing, double window_factor,
+refineLimbBoundaries (const pcl::PointCloud<pcl::PointXYZ>& points,
+                      const pcl::decomp::CsrGraph& graph, double spacing, double window_factor,
                       double tolerance, std::vector<int>& labels)
 {
   LimbBoundaryStats stats;
   const std::size_t n = graph.numNodes ();
-  if (n == 0 || labels.size () != n || !(spacing > 0.0) || !(window_factor > 0.0) ||
+  if (n == 0 || labels.size () != n || points.size () != n || !(spacing > 0.0) || !(window_factor > 0.0) ||
       *std::min_element (labels.begin (), labels.end ()) < 0)
     return stats;
   const int parts = *std::max_element (labels.begin (), labels.end ()) + 1;
 
-  // One pass: the single neighbour of every part (-2: several) and its boundary points.
-  std::vector<int> neighbour (parts, -1);
-  std::vector<std::vector<pcl::index_t>> boundary (parts);
+  // One pass: the arcs every part shares with each neighbour, and its boundary points. A
+  // limb shares at least 90 % of its boundary arcs with one neighbour, its body (noise
+  // bridges narrow gaps, so two legs may touch at the crotch).
+  std::vector<std::map<int, std::size_t>> shared (parts);
+  std::vector<std::vector<std::pair<pcl::index_t, int>>> boundary (parts);
   for (std::size_t u = 0; u < n; ++u)
   {
     const int a = labels[u];
@@ -76,34 +81,48 @@ refineLimbBoundaries (const pcl::decomp::CsrGraph& graph, double spacing, double
       const int l = labels[graph.target (arc)];
       if (l == a)
         continue;
-      neighbour[a] = neighbour[a] == -1 || neighbour[a] == l ? l : -2;
-      if (boundary[a].empty () || boundary[a].back () != static_cast<pcl::index_t> (u))
-        boundary[a].push_back (static_cast<pcl::index_t> (u));
+      ++shared[a][l];
+      if (boundary[a].empty () || boundary[a].back () != std::make_pair (static_cast<pcl::index_t> (u), l))
+        boundary[a].emplace_back (static_cast<pcl::index_t> (u), l);
     }
   }
 
   const double ring = 2.0 * spacing, window = window_factor * spacing;
   pcl::decomp::DijkstraSearch search (graph);
   std::vector<char> seen (n, 0);
+  std::vector<pcl::index_t> sources;
   for (int a = 0; a < parts; ++a)
   {
-    const int b = neighbour[a];
-    if (b < 0)
+    int b = -1;
+    std::size_t total = 0, most = 0;
+    for (const auto& [l, arcs] : shared[a])
+    {
+      total += arcs;
+      if (arcs > most)
+      {
+        most = arcs;
+        b = l;
+      }
+    }
+    if (b < 0 || static_cast<double> (most) < 0.9 * static_cast<double> (total))
       continue;
     // A move of an earlier limb changes this part only when this part was its body.
-    bool still_limb = !boundary[a].empty ();
-    for (const auto u : boundary[a])
-      for (auto arc = graph.begin (u); arc < graph.end (u) && still_limb; ++arc)
-        still_limb = labels[u] == a &&
-                     (labels[graph.target (arc)] == a || labels[graph.target (arc)] == b);
-    if (!still_limb)
+    sources.clear ();
+    bool still_limb = true;
+    for (const auto& [u, l] : boundary[a])
+    {
+      still_limb = still_limb && labels[u] == a;
+      if (l == b && (sources.empty () || sources.back () != u))
+        sources.push_back (u);
+    }
+    if (!still_limb || sources.empty ())
       continue;
     ++stats.limbs;
 
     // The tip: the limb's point farthest from its boundary.
     pcl::decomp::DijkstraSearch::Options inside;
     inside.arc_filter = [&labels, a] (pcl::index_t, pcl::index_t to) { return labels[to] == a; };
-    search.run (boundary[a], inside);
+    search.run (sources, inside);
     pcl::index_t tip = -1;
     double length = 0.0;
     for (const auto v : search.settled ())
@@ -139,6 +158,30 @@ refineLimbBoundaries (const pcl::decomp::CsrGraph& graph, double spacing, double
     std::vector<double> own (smooth.begin () + first, smooth.begin () + last);
     const double perimeter = percentile (own, 0.5);
     if (percentile (own, 0.8) > 2.0 * percentile (own, 0.2))
+      continue;
+    // A tube is longer than wide: the rings' radius (mean distance of a ring's points from
+    // their centroid) against the limb's length. A head on a neck, whose rings look alike
+    // from its equator into the torso, is not one.
+    std::vector<Eigen::Vector3d> centre (last - first, Eigen::Vector3d::Zero ());
+    std::vector<double> members (last - first, 0.0), spread (last - first, 0.0);
+    auto ringOf = [&] (pcl::index_t v) {
+      return static_cast<std::size_t> (search.distance (v) / ring);
+    };
+    for (const auto v : search.settled ())
+      if (ringOf (v) >= first && ringOf (v) < last)
+      {
+        centre[ringOf (v) - first] += points[v].getVector3fMap ().cast<double> ();
+        members[ringOf (v) - first] += 1.0;
+      }
+    for (std::size_t i = 0; i < centre.size (); ++i)
+      centre[i] /= std::max (1.0, members[i]);
+    for (const auto v : search.settled ())
+      if (ringOf (v) >= first && ringOf (v) < last)
+        spread[ringOf (v) - first] +=
+            (points[v].getVector3fMap ().cast<double> () - centre[ringOf (v) - first]).norm () /
+            members[ringOf (v) - first];
+    const double radius = percentile (spread, 0.5);
+    if (length < 3.0 * radius)
       continue;
 
     // The boundary: the first of two rings wider than the perimeter, from half the limb's

@@ -231,7 +231,6 @@ runPipeline (const pcl::PointCloud<pcl::PointXYZ>& points,
   // 0.02) drowns the shape in k-neighbourhoods: k_p ~ (sigma / h)^2. Normals and the cubic
   // fit then use wider neighbourhoods, which divide the curvature noise by about the cube
   // of the radius ratio; the graph, the contour and the growth keep the k neighbours.
-  const bool heavy_noise = res.noise_level > 0.05;
   const std::vector<pcl::Indices>* fit = &neighbours;
   double fit_radius = 0.0; // median radius of the wide fits (heavy noise only)
   std::vector<pcl::Indices> wide;
@@ -459,7 +458,7 @@ runPipeline (const pcl::PointCloud<pcl::PointXYZ>& points,
   // limb short of its crease; the cross-section does not blur (sdau/limb_boundaries.h).
   if (par.limb_window_factor > 0.0 && heavy_noise)
   {
-    refineLimbBoundaries (res.graph, s, par.limb_window_factor, 0.5, res.labels);
+    refineLimbBoundaries (points, res.graph, s, par.limb_window_factor, 0.5, res.labels);
     mergeSmallRegions (res.graph, min_size, res.labels);
   }
   res.timings.merging = clock.lap ();

@@ -4,6 +4,8 @@
 #pragma once
 
 #include <pcl/decomp/csr_graph.h>
+#include <pcl/point_cloud.h>
+#include <pcl/point_types.h>
 
 #include <vector>
 
@@ -15,30 +17,35 @@ namespace sdau
 /** \brief What refineLimbBoundaries did. */
 struct LimbBoundaryStats
 {
-  std::size_t limbs = 0;   ///< parts with a single neighbour that were examined
+  std::size_t limbs = 0;   ///< parts taken for limbs (one main neighbour)
   std::size_t moved = 0;   ///< limbs whose boundary moved
   std::size_t changed = 0; ///< points whose label changed
 };
 
-/** \brief Move the boundary of every limb (a part with one neighbouring part) to where its
-  * cross-section widens into the body.
+/** \brief Move the boundary of every limb to where its cross-section widens into the body.
   *
   * Heavy noise blurs the concave crease where a limb meets the body, so the minima rule stops
   * the limb's growth short of it. The cross-section does not blur: walking from the limb's tip
-  * (its point farthest from the boundary), the number of points per geodesic ring stays at the
-  * limb's perimeter along the limb and rises where the rings spread over the body, or has a
-  * minimum at a neck. Within window spacings of the current boundary the new boundary is the
-  * farthest ring whose (smoothed) count stays within tolerance of the narrowest ring there.
-  * O(sum over limbs of (limb + window) log) with one Dijkstra search per limb.
+  * (its point farthest from the body), the number of points per geodesic ring (2 spacings
+  * wide) stays at the limb's perimeter along the limb and rises where the rings spread over
+  * the body. The new boundary is the first of two rings wider than (1 + tolerance) times the
+  * limb's median ring, searched from half the limb's length to window spacings beyond its
+  * old end. A limb is a part sharing at least 90 % of its boundary arcs with one neighbour
+  * (its body; noise lets two legs touch at the crotch), whose rings vary by at most 2x (no
+  * cone, no ball seen from its pole) and which is at least 3 ring radii long (a head on a
+  * neck looks like a tube from its equator into the torso). Both parts are kept connected.
+  * O(sum over limbs of (limb + window area) log n): two Dijkstra searches per limb.
+  * \param[in] points the points of the graph's nodes
   * \param[in] graph the kNN graph (weights: distances)
   * \param[in] spacing the mean point spacing (ring width and window unit)
   * \param[in] window_factor half width of the search window, in spacings
-  * \param[in] tolerance a ring is as narrow as the narrowest when its count is at most
-  *            (1 + tolerance) times it
+  * \param[in] tolerance a ring is wider than the limb when it holds more than
+  *            (1 + tolerance) times the limb's median ring
   * \param[in,out] labels one label per point, >= 0
   */
 LimbBoundaryStats
-refineLimbBoundaries (const pcl::decomp::CsrGraph& graph, double spacing, double window_factor,
+refineLimbBoundaries (const pcl::PointCloud<pcl::PointXYZ>& points,
+                      const pcl::decomp::CsrGraph& graph, double spacing, double window_factor,
                       double tolerance, std::vector<int>& labels);
 
 } // namespace sdau
