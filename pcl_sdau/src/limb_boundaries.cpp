@@ -123,6 +123,7 @@ refineLimbBoundaries (const pcl::PointCloud<pcl::PointXYZ>& points,
     pcl::decomp::DijkstraSearch::Options inside;
     inside.arc_filter = [&labels, a] (pcl::index_t, pcl::index_t to) { return labels[to] == a; };
     search.run (sources, inside);
+    const std::size_t limb_size = search.settled ().size ();
     pcl::index_t tip = -1;
     double length = 0.0;
     for (const auto v : search.settled ())
@@ -196,16 +197,21 @@ refineLimbBoundaries (const pcl::PointCloud<pcl::PointXYZ>& points,
       continue;
     const double limit = static_cast<double> (cut) * ring;
 
+    // A boundary moves; a limb is not split: when more than a quarter of it would go to the
+    // body, the widening is another limb fused to this one (two legs in one part), not the
+    // body, and the part stays as it is.
     const std::vector<pcl::index_t> touched = search.settled ();
-    std::size_t changed = 0;
+    std::size_t changed = 0, lost = 0;
     for (const auto v : touched)
     {
       const int want = search.distance (v) < limit ? a : b;
       changed += labels[v] != want;
-      labels[v] = want;
+      lost += labels[v] == a && want == b;
     }
-    if (changed == 0)
+    if (changed == 0 || 4 * lost > limb_size)
       continue;
+    for (const auto v : touched)
+      labels[v] = search.distance (v) < limit ? a : b;
     // Both parts stay in one piece: the limb around its tip, the body around its farthest
     // reached point.
     keepPieceWith (graph, touched, tip, a, b, seen, labels);

@@ -126,14 +126,24 @@ TEST (SDAUSegmentation, LightNoiseKeepsTheParts)
   expectPartsWithNoise (0.001);
 }
 
-// Known failure at 1 % (sigma about one spacing): the part counts are right (table 5, star 5,
-// humanoid 6, every true part the majority of its own part), the boundaries not: 1-RI table
-// 0.100 (the legs' tops go to the top), star 0.072 (the arms' roots go to the body),
-// humanoid 0.088. Before the heavy-noise marker rules: star 7 parts (0.102), humanoid 6 parts
-// with the left arm inside the body and a leg in two (0.174).
-TEST (SDAUSegmentation, DISABLED_HeavyNoiseKeepsTheParts)
+TEST (SDAUSegmentation, HeavyNoiseTableAndStarKeepTheirParts)
 {
-  expectPartsWithNoise (0.01);
+  // 1 % of the diagonal, sigma about one spacing. Before the limb boundaries (heavy-noise
+  // markers already in): table 1-RI 0.100 (the legs' tops went to the top), star 0.072 (the
+  // arms' roots went to the body); before the heavy-noise markers the star had 7 parts.
+  expectParts (sdau_test::sampleUnion (sdau_test::tableParts (), 8000, 2, 0.01), 5, "table");
+  expectParts (sdau_test::sampleUnion (sdau_test::starParts (), 8000, 2, 0.01), 5, "star");
+}
+
+// Known failure at 1 %: the humanoid has its 6 parts, every true part the majority of its
+// own, but 1-RI 0.075: 234 of the head's 854 points stay with the torso (a ball on a neck
+// is no tube, so the limb boundaries leave it; noise arcs bridge the neck) and the legs,
+// which touch at the crotch through the noise, trade about 300 points with the torso. On
+// seeds 1 to 8 only seed 2 gives 6 parts (the legs fuse or a limb merges into the torso).
+TEST (SDAUSegmentation, DISABLED_HeavyNoiseHumanoidKeepsItsParts)
+{
+  expectParts (sdau_test::sampleUnion (sdau_test::humanoidParts (), 8000, 2, 0.01), 6,
+               "humanoid");
 }
 
 namespace
@@ -174,14 +184,16 @@ TEST (SDAUSegmentation, GeneratedSamples)
     GTEST_SKIP () << "no generated samples in " << SHAPE_DECOMP_SAMPLES_DIR;
 }
 
-// Known failure: with 1 % noise (sigma about one spacing) the part counts are right (table 5,
-// 1-RI 0.074; star 5, 0.060; humanoid 6, 0.112: OnePercentNoiseSamplesKeepTheirPartCounts),
-// the boundaries not: the wide fits (radius about the legs' radius) blur the creases, the
-// legs' tops go to the body. Before the heavy-noise marker rules the star came out in 10
-// parts (0.102) and the humanoid in 5 (0.147, the legs merged). Tried without success (global
+// Known failure: with 1 % noise (sigma about one spacing) the part counts are right and the
+// table passes (1-RI 0.018, OnePercentNoiseTableKeepsItsParts), the star and the humanoid
+// not quite: star 0.051 (the arms take 86 to 193 points of the body each: the rings widen
+// gradually where an arm joins the ball, so the limb boundary lands past the crease),
+// humanoid 0.066 (a leg takes 213 torso points, the torso keeps 235 of the arms'). Before
+// the limb boundaries: table 0.074, star 0.060, humanoid 0.112; before the heavy-noise
+// markers the star had 10 parts and the humanoid 5. Tried without success (global
 // settings; docs/BENCHMARKS.md): concave penalty 5 or 50, noise factor 0.3 or 1, merge
-// threshold 0.7, geodesic markers only (star 5 parts at persistence 0.1 but 1-RI 0.063 to
-// 0.072), MLS smoothing of the positions before the fits.
+// threshold 0.7, geodesic markers only, MLS smoothing of the positions before the fits,
+// min-cut boundaries in a band weighted by concavity, segmenting a voxel-averaged cloud.
 TEST (SDAUSegmentation, DISABLED_GeneratedSamplesOnePercentNoise)
 {
   if (!checkGeneratedSamples ({"_noise1"}))

@@ -414,8 +414,9 @@ partSizes (const std::vector<int>& labels, int parts)
 TEST (SDAUSteps, LimbBoundariesMoveToWhereTheCrossSectionWidens)
 {
   // The table at 1 % noise, with each leg's upper 40 % given to the top (a limb that stopped
-  // short of its blurred crease) or the top around each leg given to the leg (one that ran
-  // over it): the boundary returns to the crease from either side.
+  // short of its blurred crease) or the top within 0.16 of each leg's axis given to the leg
+  // (one that ran 3 to 4 spacings over it; the legs' radius is 0.07): the boundary returns
+  // to the crease from either side.
   const auto shape = sdau_test::sampleUnion (sdau_test::tableParts (), 8000, 2, 0.01);
   const Knn k = knn (shape.cloud, 20);
   const auto graph = buildKnnGraph (k.nn, k.d2, 0.0);
@@ -427,8 +428,8 @@ TEST (SDAUSteps, LimbBoundariesMoveToWhereTheCrossSectionWidens)
     for (std::size_t i = 0; i < labels.size (); ++i)
     {
       const Eigen::Vector3f p = (*shape.cloud)[i].getVector3fMap ();
-      const bool near_leg = std::abs (std::abs (p.x ()) - 0.8f) < 0.25f &&
-                            std::abs (std::abs (p.y ()) - 0.45f) < 0.25f;
+      const float dx = std::abs (p.x ()) - 0.8f, dy = std::abs (p.y ()) - 0.45f;
+      const bool near_leg = dx * dx + dy * dy < 0.16f * 0.16f;
       if (short_limbs && shape.labels[i] > 0 && p.z () > -0.4f)
         labels[i] = 0;
       if (!short_limbs && shape.labels[i] == 0 && near_leg && p.z () < 0.0f)
