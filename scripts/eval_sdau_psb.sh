@@ -17,4 +17,4 @@ for pcd in "$samples"/*.pcd; do
     echo "failed: $id"
 done
 "$build/apps/cloud_seg_eval" "$psb/off" "$psb/seg" "$samples" "$out" --csv "$out/scores.csv"
-grep -h "Timings" "$out"/*.log | awk '{t += $NF} END {printf "mean total ms per cloud: %.1f\n", t / NR}'
+grep -h "Timings" "$out"/*.log | awk '{t += $NF} END {if (NR) printf "mean total ms per cloud: %.1f\n", t / NR}'
