@@ -7,6 +7,7 @@
 #include <pcl/segmentation/sdau/crease_folds.h>
 #include <pcl/segmentation/sdau/critical_markers.h>
 #include <pcl/segmentation/sdau/geodesic_extremities.h>
+#include <pcl/segmentation/sdau/heavy_noise.h>
 #include <pcl/segmentation/sdau/knn_graph.h>
 #include <pcl/segmentation/sdau/limb_boundaries.h>
 #include <pcl/segmentation/sdau/minima_rule_growing.h>
@@ -14,8 +15,6 @@
 #include <pcl/segmentation/sdau/normal_variation.h>
 #include <pcl/segmentation/sdau/region_merging.h>
 #include <pcl/segmentation/sdau/thread_count.h>
-
-#include <pcl/decomp/dijkstra.h>
 
 #include <pcl/features/cubic_curvature_estimation.h>
 #include <pcl/features/normal_3d.h>
@@ -59,112 +58,6 @@ public:
 private:
   std::chrono::steady_clock::time_point last_, first_;
 };
-
-// Thickness of the point layer: the root of the median smallest eigenvalue of the kNN
-// covariances (k_p times the covariance trace), i.e. the spread of the points across the
-// surface they sample, a measure of the noise sigma (it reads low when sigma exceeds the
-// neighbourhood radius).
-double
-layerThickness (const pcl::PointCloud<pcl::PointXYZ>& points,
-                const std::vector<pcl::Indices>& neighbours, const std::vector<float>& variation,
-                unsigned int threads)
-{
-  const auto n = static_cast<std::ptrdiff_t> (std::min (neighbours.size (), variation.size ()));
-  if (n == 0)
-    return 0.0;
-  std::vector<double> smallest (n, 0.0);
-#pragma omp parallel for num_threads (threads) schedule (static)
-  for (std::ptrdiff_t i = 0; i < n; ++i)
-  {
-    const pcl::Indices& nb = neighbours[i];
-    if (nb.empty ())
-      continue;
-    Eigen::Vector3d sum = Eigen::Vector3d::Zero ();
-    double sum2 = 0.0;
-    for (const auto q : nb)
-    {
-      const Eigen::Vector3d d =
-          (points[q].getVector3fMap () - points[i].getVector3fMap ()).cast<double> ();
-      sum += d;
-      sum2 += d.squaredNorm ();
-    }
-    const double m = static_cast<double> (nb.size ());
-    const double trace = std::max (0.0, sum2 / m - (sum / m).squaredNorm ());
-    smallest[i] = variation[i] * trace;
-  }
-  std::nth_element (smallest.begin (), smallest.begin () + n / 2, smallest.end ());
-  return std::sqrt (smallest[n / 2]);
-}
-
-// The noise caps of tips: the points connected to a tip through points whose field value is
-// within depth of the tip's (the extremity cannot be told from the tip at that noise floor).
-std::vector<char>
-noiseCaps (const pcl::decomp::CsrGraph& graph, const std::vector<double>& field,
-           const pcl::Indices& tips, double depth)
-{
-  std::vector<char> cap (graph.numNodes (), 0);
-  std::vector<pcl::index_t> stack;
-  for (const auto t : tips)
-  {
-    const double level = field[t] - depth;
-    // A node in an earlier tip's cap may belong to this one too: each cap is walked on its own.
-    std::vector<pcl::index_t> visited{t};
-    stack.assign (1, t);
-    cap[t] |= 2;
-    while (!stack.empty ())
-    {
-      const pcl::index_t u = stack.back ();
-      stack.pop_back ();
-      for (pcl::index_t a = graph.begin (u); a < graph.end (u); ++a)
-      {
-        const pcl::index_t v = graph.target (a);
-        if (!(cap[v] & 2) && field[v] >= level)
-        {
-          cap[v] |= 2;
-          visited.push_back (v);
-          stack.push_back (v);
-        }
-      }
-    }
-    for (const auto v : visited)
-      cap[v] = 1;
-  }
-  return cap;
-}
-
-// Heavy noise: a marker whose region came out smaller than min_size points was trapped by
-// noise in the curvature around it (tips are often outliers off the surface). The fits see
-// the surface at their radius, so the marker stands for the points within that graph
-// distance: they become part of its seed (the growth enters them at no cost). Returns
-// whether a marker was reseeded (the caller grows again).
-bool
-reseedTrappedMarkers (const pcl::decomp::CsrGraph& graph, const pcl::Indices& markers,
-                      const std::vector<int>& labels, std::size_t min_size, double radius,
-                      std::vector<float>& cost)
-{
-  std::vector<std::size_t> size;
-  for (const int l : labels)
-    if (l >= 0)
-    {
-      if (static_cast<std::size_t> (l) >= size.size ())
-        size.resize (l + 1, 0);
-      ++size[l];
-    }
-  pcl::decomp::DijkstraSearch search (graph);
-  pcl::decomp::DijkstraSearch::Options bounded;
-  bounded.max_distance = radius;
-  bool reseeded = false;
-  for (const auto m : markers)
-  {
-    if (labels[m] < 0 || size[labels[m]] >= min_size)
-      continue;
-    search.run ({m}, bounded);
-    for (const auto v : search.settled ())
-      cost[v] = 0.0f;
-    reseeded = true;
-  }
-  return reseeded;
-}
 
 // Markers closer than distance to an earlier one are dropped.
 pcl::Indices

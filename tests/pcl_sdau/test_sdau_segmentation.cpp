@@ -4,8 +4,6 @@
 #include "cloud_fixtures.h"
 
 #include <pcl/decomp/label_io.h>
-#include <pcl/segmentation/sdau/geodesic_extremities.h>
-#include <pcl/segmentation/sdau/region_merging.h>
 #include <pcl/segmentation/sdau_segmentation.h>
 
 #include <pcl/io/pcd_io.h>
@@ -358,58 +356,6 @@ TEST (SDAUSegmentation, OnePercentNoiseSamplesKeepTheirPartCounts)
     EXPECT_EQ (partsFound (r.labels, shape.labels), static_cast<int> (expected)) << name << table;
     EXPECT_LT (sdau_test::randIndexError (r.labels, shape.labels), 0.12) << name << table;
   }
-}
-
-TEST (SDAUSegmentation, GeodesicNoiseFloorDropsShallowTips)
-{
-  // A centre with three arms of 30 unit arcs and one of 3: the short arm's tip rises 1.5
-  // above the centre in the average geodesic distance (a tenth of the field's range).
-  std::vector<pcl::decomp::WeightedArc> arcs;
-  int next = 1;
-  for (const int length : {30, 30, 30, 3})
-  {
-    int previous = 0;
-    for (int i = 0; i < length; ++i, ++next)
-    {
-      arcs.push_back ({previous, next, 1.0});
-      previous = next;
-    }
-  }
-  const pcl::decomp::CsrGraph graph (next, arcs, true);
-  std::vector<double> field;
-  const pcl::Indices all = pcl::sdau::findGeodesicExtremities (graph, 4, 0.05, 10, field);
-  EXPECT_EQ (all.size (), 4u);
-  const pcl::Indices deep =
-      pcl::sdau::findGeodesicExtremities (graph, 4, 0.05, 10, field, nullptr, 2.0);
-  ASSERT_EQ (deep.size (), 3u);
-  for (const auto t : deep)
-    EXPECT_TRUE (t == 30 || t == 60 || t == 90) << t;
-}
-
-TEST (SDAUSegmentation, MergingSkipsPairsThatOnlyTouch)
-{
-  // Regions 0..9, 10..19, 20..29 on a chain with wide, concave boundaries between neighbours
-  // and one non-concave arc from region 0 to region 2: a touch, 1 of the 4 boundary arcs.
-  std::vector<pcl::decomp::WeightedArc> arcs;
-  for (int i = 0; i + 1 < 30; ++i)
-    arcs.push_back ({i, i + 1, 1.0});
-  for (const int b : {10, 20})
-    for (int d = 1; d <= 2; ++d)
-      arcs.push_back ({b - 1 - d, b + d, 1.0});
-  arcs.push_back ({0, 29, 1.0});
-  const pcl::decomp::CsrGraph graph (30, arcs, true);
-  std::vector<char> concave (30, 0);
-  for (const int b : {10, 20})
-    for (int d = -3; d <= 2; ++d)
-      concave[b + d] = 1;
-  std::vector<int> labels (30);
-  for (int i = 0; i < 30; ++i)
-    labels[i] = i / 10;
-  std::vector<int> touching = labels;
-  EXPECT_EQ (pcl::sdau::mergeNonConcaveRegions (graph, concave, 0.55, 1, touching), 2);
-  EXPECT_EQ (touching[0], touching[29]);
-  std::vector<int> kept = labels;
-  EXPECT_EQ (pcl::sdau::mergeNonConcaveRegions (graph, concave, 0.55, 1, kept, 0.5), 3);
 }
 
 TEST (SDAUSegmentation, EveryPointLabelledOnceAndPartsConsistent)

@@ -7,10 +7,12 @@
 #include <pcl/segmentation/sdau/crease_folds.h>
 #include <pcl/segmentation/sdau/critical_markers.h>
 #include <pcl/segmentation/sdau/geodesic_extremities.h>
+#include <pcl/segmentation/sdau/heavy_noise.h>
 #include <pcl/segmentation/sdau/knn_graph.h>
 #include <pcl/segmentation/sdau/limb_boundaries.h>
 #include <pcl/segmentation/sdau/minima_rule_growing.h>
 #include <pcl/segmentation/sdau/normal_orientation.h>
+#include <pcl/segmentation/sdau/normal_variation.h>
 #include <pcl/segmentation/sdau/region_merging.h>
 #include <pcl/segmentation/sdau_segmentation.h>
 
@@ -478,5 +480,78 @@ TEST (SDAUSteps, LimbBoundariesKeepBallsAndInnerParts)
       EXPECT_EQ (stats.moved, 0u);
       EXPECT_EQ (labels, shape->labels);
     }
+  }
+}
+
+TEST (SDAUSteps, GeodesicNoiseFloorDropsShallowTips)
+{
+  // A centre with three arms of 30 unit arcs and one of 3: the short arm's tip rises 1.5
+  // above the centre in the average geodesic distance (a tenth of the field's range).
+  std::vector<pcl::decomp::WeightedArc> arcs;
+  int next = 1;
+  for (const int length : {30, 30, 30, 3})
+  {
+    int previous = 0;
+    for (int i = 0; i < length; ++i, ++next)
+    {
+      arcs.push_back ({previous, next, 1.0});
+      previous = next;
+    }
+  }
+  const pcl::decomp::CsrGraph graph (next, arcs, true);
+  std::vector<double> field;
+  const pcl::Indices all = pcl::sdau::findGeodesicExtremities (graph, 4, 0.05, 10, field);
+  EXPECT_EQ (all.size (), 4u);
+  const pcl::Indices deep =
+      pcl::sdau::findGeodesicExtremities (graph, 4, 0.05, 10, field, nullptr, 2.0);
+  ASSERT_EQ (deep.size (), 3u);
+  for (const auto t : deep)
+    EXPECT_TRUE (t == 30 || t == 60 || t == 90) << t;
+}
+
+TEST (SDAUSteps, MergingSkipsPairsThatOnlyTouch)
+{
+  // Regions 0..9, 10..19, 20..29 on a chain with wide, concave boundaries between neighbours
+  // and one non-concave arc from region 0 to region 2: a touch, 1 of the 4 boundary arcs.
+  std::vector<pcl::decomp::WeightedArc> arcs;
+  for (int i = 0; i + 1 < 30; ++i)
+    arcs.push_back ({i, i + 1, 1.0});
+  for (const int b : {10, 20})
+    for (int d = 1; d <= 2; ++d)
+      arcs.push_back ({b - 1 - d, b + d, 1.0});
+  arcs.push_back ({0, 29, 1.0});
+  const pcl::decomp::CsrGraph graph (30, arcs, true);
+  std::vector<char> concave (30, 0);
+  for (const int b : {10, 20})
+    for (int d = -3; d <= 2; ++d)
+      concave[b + d] = 1;
+  std::vector<int> labels (30);
+  for (int i = 0; i < 30; ++i)
+    labels[i] = i / 10;
+  std::vector<int> touching = labels;
+  EXPECT_EQ (pcl::sdau::mergeNonConcaveRegions (graph, concave, 0.55, 1, touching), 2);
+  EXPECT_EQ (touching[0], touching[29]);
+  std::vector<int> kept = labels;
+  EXPECT_EQ (pcl::sdau::mergeNonConcaveRegions (graph, concave, 0.55, 1, kept, 0.5), 3);
+}
+
+TEST (SDAUSteps, LayerThicknessMeasuresTheNoise)
+{
+  // A plane sampled on a jittered grid of spacing 0.01 with Gaussian noise across it: the
+  // layer is sigma thick while sigma stays below the neighbourhood radius (about 2.5 spacings).
+  for (const double sigma : {0.001, 0.004})
+  {
+    pcl::PointCloud<pcl::PointXYZ>::Ptr cloud (new pcl::PointCloud<pcl::PointXYZ>);
+    std::mt19937 rng (5);
+    std::normal_distribution<double> across (0.0, sigma);
+    std::uniform_real_distribution<double> jitter (-0.003, 0.003);
+    for (int x = 0; x < 80; ++x)
+      for (int y = 0; y < 80; ++y)
+        cloud->push_back (pcl::PointXYZ (float (0.01 * x + jitter (rng)),
+                                         float (0.01 * y + jitter (rng)), float (across (rng))));
+    const Knn k = knn (cloud, 20);
+    std::vector<float> variation, variance;
+    computeNormalVariation (*cloud, k.nn, variation, variance, 1);
+    EXPECT_NEAR (layerThickness (*cloud, k.nn, variation, 1), sigma, 0.3 * sigma) << sigma;
   }
 }

@@ -1,0 +1,59 @@
+/*
+ * SPDX-License-Identifier: BSD-3-Clause
+ */
+#pragma once
+
+#include <pcl/decomp/csr_graph.h>
+#include <pcl/point_cloud.h>
+#include <pcl/point_types.h>
+#include <pcl/types.h>
+
+#include <vector>
+
+namespace pcl
+{
+namespace sdau
+{
+
+/** \brief Thickness of the point layer: the root of the median smallest eigenvalue of the kNN
+  * covariances (k_p times the covariance trace), i.e. the spread of the points across the
+  * surface they sample, an estimate of the noise sigma (it reads low when sigma exceeds the
+  * neighbourhood radius). O(n k).
+  * \param[in] points the cloud
+  * \param[in] neighbours the kNN lists
+  * \param[in] variation k_p per point (computeNormalVariation)
+  * \param[in] threads OpenMP threads
+  */
+double
+layerThickness (const pcl::PointCloud<pcl::PointXYZ>& points,
+                const std::vector<pcl::Indices>& neighbours, const std::vector<float>& variation,
+                unsigned int threads);
+
+/** \brief The noise caps of geodesic tips: the points connected to a tip through points whose
+  * field value is within depth of the tip's (at that noise floor the extremity cannot be told
+  * from the tip). Each cap is walked on its own, so caps may overlap. O(sum of cap sizes).
+  * \return 1 for points in some cap, 0 elsewhere
+  */
+std::vector<char>
+noiseCaps (const pcl::decomp::CsrGraph& graph, const std::vector<double>& field,
+           const pcl::Indices& tips, double depth);
+
+/** \brief Heavy noise: a marker whose region came out smaller than min_size points was
+  * trapped by noise in the curvature around it (tips are often outliers off the surface). The
+  * fits see the surface at their radius, so the marker stands for the points within that graph
+  * distance: their growth cost becomes 0 (the growth enters them at no cost).
+  * \param[in] graph the kNN graph
+  * \param[in] markers the seeds of the growth
+  * \param[in] labels the regions grown from them
+  * \param[in] min_size smallest region a marker may keep
+  * \param[in] radius graph distance the marker stands for (the wide fits' median radius)
+  * \param[in,out] cost per-point growth cost
+  * \return whether a marker was reseeded (the caller grows again)
+  */
+bool
+reseedTrappedMarkers (const pcl::decomp::CsrGraph& graph, const pcl::Indices& markers,
+                      const std::vector<int>& labels, std::size_t min_size, double radius,
+                      std::vector<float>& cost);
+
+} // namespace sdau
+} // namespace pcl
