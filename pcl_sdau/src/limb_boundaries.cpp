@@ -59,7 +59,7 @@ percentile (std::vector<double>& values, double q)
 LimbBoundaryStats
 refineLimbBoundaries (const pcl::PointCloud<pcl::PointXYZ>& points,
                       const pcl::decomp::CsrGraph& graph, double spacing, double window_factor,
-                      double tolerance, std::vector<int>& labels)
+                      double tolerance, std::vector<int>& labels, std::vector<int>* body_of)
 {
   LimbBoundaryStats stats;
   const std::size_t n = graph.numNodes ();
@@ -67,6 +67,8 @@ refineLimbBoundaries (const pcl::PointCloud<pcl::PointXYZ>& points,
       *std::min_element (labels.begin (), labels.end ()) < 0)
     return stats;
   const int parts = *std::max_element (labels.begin (), labels.end ()) + 1;
+  if (body_of)
+    body_of->assign (parts, -1);
 
   // One pass: the arcs every part shares with each neighbour, and its boundary points. A
   // limb shares at least 90 % of its boundary arcs with one neighbour, its body (noise
@@ -208,7 +210,11 @@ refineLimbBoundaries (const pcl::PointCloud<pcl::PointXYZ>& points,
       changed += labels[v] != want;
       lost += labels[v] == a && want == b;
     }
-    if (changed == 0 || 4 * lost > limb_size)
+    if (4 * lost > limb_size)
+      continue;
+    if (body_of)
+      (*body_of)[a] = b;
+    if (changed == 0)
       continue;
     for (const auto v : touched)
       labels[v] = search.distance (v) < limit ? a : b;

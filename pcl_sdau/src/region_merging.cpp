@@ -63,7 +63,8 @@ regionAdjacency (const pcl::decomp::CsrGraph& graph, const std::vector<char>& co
 int
 mergeNonConcaveRegions (const pcl::decomp::CsrGraph& graph, const std::vector<char>& concave,
                         double max_concave_fraction, std::size_t min_arcs,
-                        std::vector<int>& labels, double min_boundary_share)
+                        std::vector<int>& labels, double min_boundary_share,
+                        const std::vector<char>* limbs, const std::vector<int>* body_of)
 {
   int k = renumberRegions (labels);
   if (k <= 1 || max_concave_fraction <= 0.0)
@@ -80,12 +81,39 @@ mergeNonConcaveRegions (const pcl::decomp::CsrGraph& graph, const std::vector<ch
   for (int a = 0; a < k; ++a)
     for (const auto& nb : adjacent[a])
       boundary[a] += nb.second.arcs;
+  std::vector<char> limb (k, 0);
+  if (limbs)
+    for (int a = 0; a < k && a < static_cast<int> (limbs->size ()); ++a)
+      limb[a] = (*limbs)[a];
+  // Two limbs hanging on a common body (each shares a tenth of its boundary with it) are
+  // siblings, like two legs that touch at the crotch: they stay apart.
+  std::vector<int> body (k, -1);
+  if (body_of)
+    for (int a = 0; a < k && a < static_cast<int> (body_of->size ()); ++a)
+      body[a] = (*body_of)[a];
+  auto siblings = [&] (int a, int b) {
+    if (body[a] == b || body[b] == a)
+      return true;
+    if (!limb[a] || !limb[b])
+      return false;
+    for (const auto& nb : adjacent[a])
+    {
+      const int c = nb.first;
+      if (c == b || 10 * nb.second.arcs < boundary[a])
+        continue;
+      const auto other = adjacent[b].find (c);
+      if (other != adjacent[b].end () && 10 * other->second.arcs >= boundary[b])
+        return true;
+    }
+    return false;
+  };
   using Entry = std::tuple<double, int, int>; // concave fraction, a, b
   std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> heap;
   auto consider = [&] (int a, int b) {
     const BoundaryStats& s = adjacent[a][b];
     if (s.arcs < min_arcs ||
-        double (s.arcs) < min_boundary_share * double (std::min (boundary[a], boundary[b])))
+        double (s.arcs) < min_boundary_share * double (std::min (boundary[a], boundary[b])) ||
+        siblings (a, b))
       return;
     const double f = double (s.concave) / double (s.arcs);
     if (f < max_concave_fraction)
@@ -109,6 +137,12 @@ mergeNonConcaveRegions (const pcl::decomp::CsrGraph& graph, const std::vector<ch
       continue; // stale entry
     // Keep a, fold b's boundaries into it.
     alive[b] = 0;
+    limb[a] = limb[a] || limb[b];
+    if (body[a] < 0)
+      body[a] = body[b];
+    for (auto& r : body)
+      if (r == b)
+        r = a;
     boundary[a] = boundary[a] + boundary[b] - 2 * it->second.arcs;
     sets.unite (a, b);
     adjacent[a].erase (b);

@@ -59,6 +59,23 @@ private:
   std::chrono::steady_clock::time_point last_, first_;
 };
 
+// renumberRegions, with per-region values that name regions (-1: none) renumbered alike.
+void
+renumberCarrying (std::vector<int>& labels, std::vector<int>& per_region)
+{
+  const std::vector<int> before = labels;
+  renumberRegions (labels);
+  std::vector<int> to (per_region.size (), -1);
+  for (std::size_t i = 0; i < labels.size (); ++i)
+    if (before[i] >= 0 && static_cast<std::size_t> (before[i]) < to.size ())
+      to[before[i]] = labels[i];
+  std::vector<int> moved (per_region.size (), -1);
+  for (std::size_t a = 0; a < per_region.size (); ++a)
+    if (to[a] >= 0 && per_region[a] >= 0)
+      moved[to[a]] = to[per_region[a]];
+  per_region = moved;
+}
+
 // Markers closer than distance to an earlier one are dropped.
 pcl::Indices
 fuseMarkers (const pcl::PointCloud<pcl::PointXYZ>& points, const pcl::Indices& markers,
@@ -341,14 +358,31 @@ runPipeline (const pcl::PointCloud<pcl::PointXYZ>& points,
   res.timings.growing = clock.lap ();
 
   mergeSmallRegions (res.graph, min_size, res.labels);
-  // Heavy noise: long arcs bridge narrow gaps. The legs of the generated humanoid touched
-  // across the crotch in 25 arcs (4 % of either leg's boundary, 0.48 concave): pairs sharing
-  // less than 10 % of the smaller region's boundary only touch.
+  // Heavy noise: the limb boundaries first (sdau/limb_boundaries.h); a limb whose
+  // cross-section widens into its body is never merged into it, and two elongated regions
+  // on one body (legs touching at the crotch through the noise) stay apart: their
+  // boundaries are 0.28 to 0.53 concave while boundaries that must merge reach 0.39, so the
+  // concave fraction cannot tell them apart. Long arcs also bridge narrow gaps: the legs of
+  // the generated humanoid touched across the crotch in 25 arcs (4 % of either leg's
+  // boundary, 0.48 concave), so pairs sharing less than 10 % of the smaller region's
+  // boundary only touch.
+  std::vector<char> limbs;
+  std::vector<int> body_of;
+  if (heavy_noise)
+  {
+    if (par.limb_window_factor > 0.0)
+    {
+      refineLimbBoundaries (points, res.graph, s, par.limb_window_factor, 0.5, res.labels,
+                            &body_of);
+      renumberCarrying (res.labels, body_of);
+    }
+    limbs = elongatedRegions (points, res.labels, 2.0);
+  }
   mergeNonConcaveRegions (res.graph, concave, par.merge_concave_fraction, 3, res.labels,
-                          heavy_noise ? 0.1 : 0.0);
+                          heavy_noise ? 0.1 : 0.0, limbs.empty () ? nullptr : &limbs,
+                          body_of.empty () ? nullptr : &body_of);
   mergeSmallRegions (res.graph, min_size, res.labels);
-  // Heavy noise blurs the creases where limbs meet the body, and the minima rule stops a
-  // limb short of its crease; the cross-section does not blur (sdau/limb_boundaries.h).
+  // Limbs that merging made (pieces of one limb) get their boundaries too.
   if (par.limb_window_factor > 0.0 && heavy_noise)
   {
     refineLimbBoundaries (points, res.graph, s, par.limb_window_factor, 0.5, res.labels);

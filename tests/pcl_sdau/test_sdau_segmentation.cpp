@@ -321,6 +321,49 @@ TEST (SDAUSegmentation, HeavyNoiseStarHasFivePartsOnEveryCloud)
   EXPECT_LT (sum / 4.0, 0.1);
 }
 
+TEST (SDAUSegmentation, HeavyNoiseTableHasFivePartsOnEveryCloud)
+{
+  // Before limbs were kept from merging into their body: seeds 3 to 5 gave 4 parts (a leg
+  // merged into the top; seeds 1 to 8 mean 1-RI 0.069, now 0.034).
+  double sum = 0.0;
+  for (int seed = 1; seed <= 4; ++seed)
+  {
+    const auto shape = sdau_test::sampleUnion (sdau_test::tableParts (), 8000, seed, 0.01);
+    const Result r = segment (shape.cloud);
+    EXPECT_EQ (r.parts, 5u) << seed << confusion (r.labels, shape.labels);
+    sum += sdau_test::randIndexError (r.labels, shape.labels);
+  }
+  // Seed 1 0.068: one leg stops short, 270 of its 478 points go to the top.
+  EXPECT_LT (sum / 4.0, 0.06);
+}
+
+TEST (SDAUSegmentation, HeavyNoiseHumanoidLegsStayApart)
+{
+  // The legs touch across the crotch through 1 % noise and their boundary is no more concave
+  // than smooth surface: on seeds 4 and 8 they were merged into one part. Two elongated
+  // regions on one body stay apart: each leg is the majority of a part of its own.
+  for (const int seed : {4, 8})
+  {
+    const auto shape = sdau_test::sampleUnion (sdau_test::humanoidParts (), 8000, seed, 0.01);
+    const Result r = segment (shape.cloud);
+    std::map<int, std::map<int, std::size_t>> by_truth, by_found;
+    for (std::size_t i = 0; i < r.labels.size (); ++i)
+    {
+      ++by_truth[shape.labels[i]][r.labels[i]];
+      ++by_found[r.labels[i]][shape.labels[i]];
+    }
+    auto largest = [] (const std::map<int, std::size_t>& m) {
+      return std::max_element (m.begin (), m.end (), [] (const auto& x, const auto& y) {
+               return x.second < y.second;
+             })->first;
+    };
+    const int left = largest (by_truth[4]), right = largest (by_truth[5]);
+    EXPECT_NE (left, right) << seed << confusion (r.labels, shape.labels);
+    EXPECT_EQ (largest (by_found[left]), 4) << seed << confusion (r.labels, shape.labels);
+    EXPECT_EQ (largest (by_found[right]), 5) << seed << confusion (r.labels, shape.labels);
+  }
+}
+
 TEST (SDAUSegmentation, HeavyNoiseHumanoidFindsEveryLimb)
 {
   // Before the reseeding of trapped markers the left hand's marker sat in a ring of

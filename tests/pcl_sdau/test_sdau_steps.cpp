@@ -555,3 +555,57 @@ TEST (SDAUSteps, LayerThicknessMeasuresTheNoise)
     EXPECT_NEAR (layerThickness (*cloud, k.nn, variation, 1), sigma, 0.3 * sigma) << sigma;
   }
 }
+
+TEST (SDAUSteps, SiblingLimbsAndConfirmedLimbsAreNotMerged)
+{
+  // A body (nodes 0..9) and two limbs (10..19, 20..29), each a chain joined to the body by a
+  // concave boundary of 3 arcs (a part boundary), the limbs joined to each other by a flat
+  // boundary of 3 arcs (two legs touching): the limbs merge, unless both are elongated
+  // siblings on the body. A flat body-limb boundary merges, unless the limb was confirmed
+  // on that body (refineLimbBoundaries' body_of).
+  std::vector<pcl::decomp::WeightedArc> arcs;
+  for (int i = 0; i < 30; ++i)
+    if (i % 10 != 9)
+      arcs.push_back ({i, i + 1, 1.0});
+  for (int d = 0; d < 3; ++d)
+  {
+    arcs.push_back ({9 - d, 10 + d, 1.0});  // body - limb 1, concave
+    arcs.push_back ({9 - d, 20 + d, 1.0});  // body - limb 2, concave
+    arcs.push_back ({19 - d, 29 - d, 1.0}); // limb 1 - limb 2, flat
+  }
+  const pcl::decomp::CsrGraph graph (30, arcs, true);
+  std::vector<char> concave (30, 0);
+  for (int d = 0; d < 3; ++d)
+    concave[9 - d] = 1;
+  std::vector<int> labels (30);
+  for (int i = 0; i < 30; ++i)
+    labels[i] = i / 10;
+  std::vector<int> merged = labels;
+  EXPECT_EQ (pcl::sdau::mergeNonConcaveRegions (graph, concave, 0.55, 1, merged), 2);
+  EXPECT_EQ (merged[10], merged[20]);
+  const std::vector<char> limbs{0, 1, 1};
+  std::vector<int> apart = labels;
+  EXPECT_EQ (pcl::sdau::mergeNonConcaveRegions (graph, concave, 0.55, 1, apart, 0.0, &limbs), 3);
+
+  std::vector<char> flat (30, 0);
+  std::vector<int> all = labels;
+  EXPECT_EQ (pcl::sdau::mergeNonConcaveRegions (graph, flat, 0.55, 1, all), 1);
+  const std::vector<int> body_of{-1, 0, -1};
+  std::vector<int> confirmed = labels;
+  EXPECT_EQ (pcl::sdau::mergeNonConcaveRegions (graph, flat, 0.55, 1, confirmed, 0.0, nullptr,
+                                                &body_of),
+             2);
+  EXPECT_NE (confirmed[0], confirmed[10]);
+  EXPECT_EQ (confirmed[0], confirmed[20]);
+}
+
+TEST (SDAUSteps, ElongatedRegionsAreLongerThanTwiceTheirWidth)
+{
+  const auto shape = sdau_test::sampleUnion (
+      {sdau_test::Part::box ({0, 0, 0}, {1.0, 0.8, 0.05}),
+       sdau_test::Part::capsule ({0, 0, -0.05}, {0, 0, -1.0}, 0.1),
+       sdau_test::Part::capsule ({1.0, 0, 0.3}, {1.0, 0, 0.3}, 0.3)},
+      6000, 4);
+  const std::vector<char> elongated = elongatedRegions (*shape.cloud, shape.labels, 2.0);
+  EXPECT_EQ (elongated, (std::vector<char>{0, 1, 0})); // plate, leg, ball
+}

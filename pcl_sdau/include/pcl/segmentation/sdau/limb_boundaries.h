@@ -42,11 +42,14 @@ struct LimbBoundaryStats
   * \param[in] tolerance a ring is wider than the limb when it holds more than
   *            (1 + tolerance) times the limb's median ring
   * \param[in,out] labels one label per point, >= 0
+  * \param[out] body_of optional, per label: the body of a limb whose cross-section was found
+  *             to widen into it (moved or not), -1 for the other labels
   */
 LimbBoundaryStats
 refineLimbBoundaries (const pcl::PointCloud<pcl::PointXYZ>& points,
                       const pcl::decomp::CsrGraph& graph, double spacing, double window_factor,
-                      double tolerance, std::vector<int>& labels);
+                      double tolerance, std::vector<int>& labels,
+                      std::vector<int>* body_of = nullptr);
 
 } // namespace sdau
 } // namespace pcl
