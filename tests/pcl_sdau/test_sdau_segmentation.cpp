@@ -126,8 +126,8 @@ TEST (SDAUSegmentation, LightNoiseKeepsTheParts)
 
 TEST (SDAUSegmentation, HeavyNoiseTableAndStarKeepTheirParts)
 {
-  // 1 % of the diagonal, sigma about one spacing. Before the limb boundaries (heavy-noise
-  // markers already in): table 1-RI 0.100 (the legs' tops went to the top), star 0.072 (the
+  // 1 % of the diagonal, sigma about one spacing (now 0.019 and 0.042). Before the limb
+  // boundaries (heavy-noise markers already in): table 1-RI 0.100 (the legs' tops went to the top), star 0.072 (the
   // arms' roots went to the body); before the heavy-noise markers the star had 7 parts.
   expectParts (sdau_test::sampleUnion (sdau_test::tableParts (), 8000, 2, 0.01), 5, "table");
   expectParts (sdau_test::sampleUnion (sdau_test::starParts (), 8000, 2, 0.01), 5, "star");
@@ -137,7 +137,7 @@ TEST (SDAUSegmentation, HeavyNoiseTableAndStarKeepTheirParts)
 // own, but 1-RI 0.075: 234 of the head's 854 points stay with the torso (a ball on a neck
 // is no tube, so the limb boundaries leave it; noise arcs bridge the neck) and the legs,
 // which touch at the crotch through the noise, trade about 300 points with the torso. On
-// seeds 1 to 8 only seed 2 gives 6 parts (the legs fuse or a limb merges into the torso).
+// seeds 1 to 8, 4 give 6 parts (the others lose a limb to the torso), none 1-RI < 0.05.
 TEST (SDAUSegmentation, DISABLED_HeavyNoiseHumanoidKeepsItsParts)
 {
   expectParts (sdau_test::sampleUnion (sdau_test::humanoidParts (), 8000, 2, 0.01), 6,
@@ -184,9 +184,9 @@ TEST (SDAUSegmentation, GeneratedSamples)
 
 // Known failure: with 1 % noise (sigma about one spacing) the part counts are right and the
 // table passes (1-RI 0.018, OnePercentNoiseTableKeepsItsParts), the star and the humanoid
-// not quite: star 0.051 (the arms take 86 to 193 points of the body each: the rings widen
+// not quite: star 0.057 (the arms take 86 to 193 points of the body each: the rings widen
 // gradually where an arm joins the ball, so the limb boundary lands past the crease),
-// humanoid 0.066 (a leg takes 213 torso points, the torso keeps 235 of the arms'). Before
+// humanoid 0.064 (a leg takes 213 torso points, the torso keeps 235 of the arms'). Before
 // the limb boundaries: table 0.074, star 0.060, humanoid 0.112; before the heavy-noise
 // markers the star had 10 parts and the humanoid 5. Tried without success (global
 // settings; docs/BENCHMARKS.md): concave penalty 5 or 50, noise factor 0.3 or 1, merge

@@ -44,6 +44,9 @@ namespace pcl
   *    band of the cubic fit;
   *  - under heavy noise a limb's boundary moves to where its cross-section widens into
   *    the body (setLimbWindowFactor, sdau/limb_boundaries.h): noise blurs the crease;
+  *    such a limb is not merged into its body, two elongated regions on one body (legs
+  *    touching through the noise) stay apart, and spurious tips and trapped markers are
+  *    handled at the measured noise thickness (sdau/heavy_noise.h);
   *  - adjacent regions whose shared boundary is not concave are merged, and regions
   *    below a minimum size are folded into their neighbours (sdau/region_merging.h).
   *
