@@ -134,9 +134,9 @@ elongatedRegions (const pcl::PointCloud<pcl::PointXYZ>& points, const std::vecto
       continue;
     const Eigen::Vector3d mean = sum[r] / count[r];
     const Eigen::Matrix3d covariance = outer[r] / count[r] - mean * mean.transpose ();
-    const Eigen::Vector3d eig = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> (covariance,
-                                                                               Eigen::EigenvaluesOnly)
-                                    .eigenvalues (); // ascending
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver (covariance,
+                                                                 Eigen::EigenvaluesOnly);
+    const Eigen::Vector3d eig = solver.eigenvalues (); // ascending
     elongated[r] = eig[2] >= min_ratio * min_ratio * std::max (eig[1], 1e-300);
   }
   return elongated;

@@ -63,7 +63,8 @@ refineLimbBoundaries (const pcl::PointCloud<pcl::PointXYZ>& points,
 {
   LimbBoundaryStats stats;
   const std::size_t n = graph.numNodes ();
-  if (n == 0 || labels.size () != n || points.size () != n || !(spacing > 0.0) || !(window_factor > 0.0) ||
+  if (n == 0 || labels.size () != n || points.size () != n || !(spacing > 0.0) ||
+      !(window_factor > 0.0) ||
       *std::min_element (labels.begin (), labels.end ()) < 0)
     return stats;
   const int parts = *std::max_element (labels.begin (), labels.end ()) + 1;
@@ -84,8 +85,9 @@ refineLimbBoundaries (const pcl::PointCloud<pcl::PointXYZ>& points,
       if (l == a)
         continue;
       ++shared[a][l];
-      if (boundary[a].empty () || boundary[a].back () != std::make_pair (static_cast<pcl::index_t> (u), l))
-        boundary[a].emplace_back (static_cast<pcl::index_t> (u), l);
+      const std::pair<pcl::index_t, int> entry (static_cast<pcl::index_t> (u), l);
+      if (boundary[a].empty () || boundary[a].back () != entry)
+        boundary[a].push_back (entry);
     }
   }
 
@@ -193,7 +195,7 @@ refineLimbBoundaries (const pcl::PointCloud<pcl::PointXYZ>& points,
     const auto to = static_cast<std::size_t> (both.max_distance / ring) - 1;
     std::size_t cut = 0;
     for (std::size_t i = std::max<std::size_t> (from, 1); i + 1 < to && cut == 0; ++i)
-      if (smooth[i] > (1.0 + tolerance) * perimeter && smooth[i + 1] > (1.0 + tolerance) * perimeter)
+      if (std::min (smooth[i], smooth[i + 1]) > (1.0 + tolerance) * perimeter)
         cut = i;
     if (cut == 0)
       continue;

@@ -438,7 +438,8 @@ TEST (SDAUSteps, LimbBoundariesMoveToWhereTheCrossSectionWidens)
         labels[i] = 1 + (p.x () > 0.0f ? 2 : 0) + (p.y () > 0.0f ? 1 : 0);
     }
     ASSERT_GT (sdau_test::randIndexError (labels, shape.labels), 0.05);
-    const LimbBoundaryStats stats = refineLimbBoundaries (*shape.cloud, graph, spacing, 30.0, 0.5, labels);
+    const LimbBoundaryStats stats =
+        refineLimbBoundaries (*shape.cloud, graph, spacing, 30.0, 0.5, labels);
     EXPECT_EQ (stats.limbs, 4u) << short_limbs;
     EXPECT_EQ (stats.moved, 4u) << short_limbs;
     EXPECT_LT (sdau_test::randIndexError (labels, shape.labels), 0.03) << short_limbs;
@@ -468,10 +469,12 @@ TEST (SDAUSteps, LimbBoundariesKeepBallsAndInnerParts)
     const Knn k = knn (shape->cloud, 20);
     std::vector<int> labels = shape->labels;
     const LimbBoundaryStats stats = refineLimbBoundaries (
-        *shape->cloud, buildKnnGraph (k.nn, k.d2, 0.0), meanSpacing (k.nn, k.d2), 30.0, 0.5, labels);
+        *shape->cloud, buildKnnGraph (k.nn, k.d2, 0.0), meanSpacing (k.nn, k.d2), 30.0, 0.5,
+        labels);
     if (shape == &ball)
     {
-      const double found = double (partSizes (labels, 2)[1]), truth = double (partSizes (shape->labels, 2)[1]);
+      const double found = double (partSizes (labels, 2)[1]);
+      const double truth = double (partSizes (shape->labels, 2)[1]);
       EXPECT_NEAR (found, truth, 0.2 * truth);
     }
     else
