@@ -14,3 +14,6 @@ target_compile_definitions(bench_fuzzy_large PRIVATE SHAPE_DECOMP_PSB_DIR="${PRO
 # SDAU segmentation at 10k, 100k and 1M points: stage times, memory, growth exponent (issue 7).
 shape_decomp_app(bench_sdau_segmentation SOURCES bench_sdau_segmentation.cpp DEPENDS pcl_sdau pcl_mesh_decomp)
 target_compile_definitions(bench_sdau_segmentation PRIVATE SHAPE_DECOMP_SAMPLES_DIR="${PROJECT_SOURCE_DIR}/samples")
+# SDAU on the tests' part-built shapes with noise, over sampling seeds (issue 7, noise).
+shape_decomp_app(bench_sdau_noise SOURCES bench_sdau_noise.cpp DEPENDS pcl_sdau pcl_decomp_common)
+target_include_directories(bench_sdau_noise PRIVATE ${PROJECT_SOURCE_DIR}/tests/pcl_sdau)
