@@ -18,32 +18,15 @@ namespace
 {
 // Nodes of label `from` among `nodes` not connected to `keep` through `from` become `to`.
 void
-keepPieceWith (const pcl::decomp::CsrGraph& graph, const std::vector<pcl::index_t>& nodes,
-               pcl::index_t keep, int from, int to, std::vector<char>& seen,
-               std::vector<int>& labels)
+keepPieceWith (pcl::decomp::DijkstraSearch& search, const std::vector<pcl::index_t>& nodes,
+               pcl::index_t keep, int from, int to, std::vector<int>& labels)
 {
-  std::vector<pcl::index_t> stack{keep}, reached{keep};
-  seen[keep] = 1;
-  while (!stack.empty ())
-  {
-    const pcl::index_t u = stack.back ();
-    stack.pop_back ();
-    for (auto arc = graph.begin (u); arc < graph.end (u); ++arc)
-    {
-      const pcl::index_t v = graph.target (arc);
-      if (!seen[v] && labels[v] == from)
-      {
-        seen[v] = 1;
-        stack.push_back (v);
-        reached.push_back (v);
-      }
-    }
-  }
+  pcl::decomp::DijkstraSearch::Options piece;
+  piece.arc_filter = [&labels, from] (pcl::index_t, pcl::index_t v) { return labels[v] == from; };
+  search.run ({keep}, piece);
   for (const auto v : nodes)
-    if (labels[v] == from && !seen[v])
+    if (labels[v] == from && !search.isSettled (v))
       labels[v] = to;
-  for (const auto v : reached)
-    seen[v] = 0;
 }
 
 // Percentile q of values (reordered).
@@ -93,7 +76,6 @@ refineLimbBoundaries (const pcl::PointCloud<pcl::PointXYZ>& points,
 
   const double ring = 2.0 * spacing, window = window_factor * spacing;
   pcl::decomp::DijkstraSearch search (graph);
-  std::vector<char> seen (n, 0);
   std::vector<pcl::index_t> sources;
   for (int a = 0; a < parts; ++a)
   {
@@ -222,7 +204,7 @@ refineLimbBoundaries (const pcl::PointCloud<pcl::PointXYZ>& points,
       labels[v] = search.distance (v) < limit ? a : b;
     // Both parts stay in one piece: the limb around its tip, the body around its farthest
     // reached point.
-    keepPieceWith (graph, touched, tip, a, b, seen, labels);
+    keepPieceWith (search, touched, tip, a, b, labels);
     pcl::index_t body = -1;
     for (auto it = touched.rbegin (); it != touched.rend () && body < 0; ++it)
       if (labels[*it] == b)
@@ -233,7 +215,7 @@ refineLimbBoundaries (const pcl::PointCloud<pcl::PointXYZ>& points,
       for (std::size_t u = 0; u < n; ++u)
         if (labels[u] == b)
           nodes_b.push_back (static_cast<pcl::index_t> (u));
-      keepPieceWith (graph, nodes_b, body, b, a, seen, labels);
+      keepPieceWith (search, nodes_b, body, b, a, labels);
     }
     ++stats.moved;
     stats.changed += changed;

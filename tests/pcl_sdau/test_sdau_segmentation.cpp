@@ -10,9 +10,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
+#include <functional>
 #include <limits>
 #include <map>
 #include <string>
@@ -272,32 +274,59 @@ TEST (SDAUSegmentation, OnePercentNoiseLegsReachTheTop)
 
 namespace
 {
-// True parts whose largest found part holds more of that true part than of any other: each
-// such part was found as a part of its own (not fused into another, not split in halves).
+// The found part a true part has as its own: its largest found part, when that part holds
+// more of it than of any other true part (not fused into another, not split in halves);
+// -1 when there is none.
+int
+ownPart (const std::vector<int>& found, const std::vector<int>& truth, int true_part)
+{
+  std::map<int, std::size_t> of_truth;
+  for (std::size_t i = 0; i < found.size () && i < truth.size (); ++i)
+    of_truth[found[i]] += truth[i] == true_part;
+  auto largest = [] (const std::map<int, std::size_t>& m) {
+    return std::max_element (m.begin (), m.end (), [] (const auto& x, const auto& y) {
+             return x.second < y.second;
+           })->first;
+  };
+  const int part = largest (of_truth);
+  std::map<int, std::size_t> in_part;
+  for (std::size_t i = 0; i < found.size () && i < truth.size (); ++i)
+    in_part[truth[i]] += found[i] == part;
+  return largest (in_part) == true_part ? part : -1;
+}
+
+// True parts found as parts of their own.
 int
 partsFound (const std::vector<int>& found, const std::vector<int>& truth)
 {
-  std::map<int, std::map<int, std::size_t>> by_truth, by_found;
-  for (std::size_t i = 0; i < found.size () && i < truth.size (); ++i)
-  {
-    ++by_truth[truth[i]][found[i]];
-    ++by_found[found[i]][truth[i]];
-  }
-  auto largest = [] (const std::map<int, std::size_t>& m) {
-    int best = -1;
-    std::size_t count = 0;
-    for (const auto& e : m)
-      if (e.second > count)
-      {
-        count = e.second;
-        best = e.first;
-      }
-    return best;
-  };
+  std::map<int, int> parts;
+  for (const int t : truth)
+    parts[t] = 0;
   int n = 0;
-  for (const auto& t : by_truth)
-    n += largest (by_found[largest (t.second)]) == t.first;
+  for (const auto& t : parts)
+    n += ownPart (found, truth, t.first) >= 0;
   return n;
+}
+
+// Mean 1-RI over sampling seeds 1..seeds at the given noise; every cloud must have the
+// expected number of parts, and check (optional) sees each result.
+double
+meanErrorOverSeeds (const std::vector<sdau_test::Part>& parts, std::size_t expected,
+                    int seeds, double noise,
+                    const std::function<void (int, const Result&,
+                                              const sdau_test::LabelledCloud&)>& check = {})
+{
+  double sum = 0.0;
+  for (int seed = 1; seed <= seeds; ++seed)
+  {
+    const auto shape = sdau_test::sampleUnion (parts, 8000, seed, noise);
+    const Result r = segment (shape.cloud);
+    EXPECT_EQ (r.parts, expected) << seed << confusion (r.labels, shape.labels);
+    if (check)
+      check (seed, r, shape);
+    sum += sdau_test::randIndexError (r.labels, shape.labels);
+  }
+  return sum / seeds;
 }
 } // namespace
 
@@ -307,34 +336,22 @@ partsFound (const std::vector<int>& found, const std::vector<int>& truth)
 // average; now 0.085), its body in halves and its arms cut at duplicate markers.
 TEST (SDAUSegmentation, HeavyNoiseStarHasFivePartsOnEveryCloud)
 {
-  double sum = 0.0;
-  for (int seed = 1; seed <= 4; ++seed)
-  {
-    const auto shape = sdau_test::sampleUnion (sdau_test::starParts (), 8000, seed, 0.01);
-    const Result r = segment (shape.cloud);
-    EXPECT_EQ (r.parts, 5u) << seed << confusion (r.labels, shape.labels);
-    EXPECT_EQ (bigParts (r.labels), 5u) << seed;
-    // Seed 4: one arm's root and the body share a part as large as the arm's own.
-    EXPECT_GE (partsFound (r.labels, shape.labels), 4) << seed;
-    sum += sdau_test::randIndexError (r.labels, shape.labels);
-  }
-  EXPECT_LT (sum / 4.0, 0.1);
+  const double mean = meanErrorOverSeeds (
+      sdau_test::starParts (), 5, 4, 0.01,
+      [] (int seed, const Result& r, const sdau_test::LabelledCloud& shape) {
+        EXPECT_EQ (bigParts (r.labels), 5u) << seed;
+        // Seed 4: one arm's root and the body share a part as large as the arm's own.
+        EXPECT_GE (partsFound (r.labels, shape.labels), 4) << seed;
+      });
+  EXPECT_LT (mean, 0.1);
 }
 
 TEST (SDAUSegmentation, HeavyNoiseTableHasFivePartsOnEveryCloud)
 {
   // Before limbs were kept from merging into their body: seeds 3 to 5 gave 4 parts (a leg
-  // merged into the top; seeds 1 to 8 mean 1-RI 0.069, now 0.034).
-  double sum = 0.0;
-  for (int seed = 1; seed <= 4; ++seed)
-  {
-    const auto shape = sdau_test::sampleUnion (sdau_test::tableParts (), 8000, seed, 0.01);
-    const Result r = segment (shape.cloud);
-    EXPECT_EQ (r.parts, 5u) << seed << confusion (r.labels, shape.labels);
-    sum += sdau_test::randIndexError (r.labels, shape.labels);
-  }
-  // Seed 1 0.068: one leg stops short, 270 of its 478 points go to the top.
-  EXPECT_LT (sum / 4.0, 0.06);
+  // merged into the top; seeds 1 to 8 mean 1-RI 0.069, now 0.034). Seed 1 0.068: one leg
+  // stops short, 270 of its 478 points go to the top.
+  EXPECT_LT (meanErrorOverSeeds (sdau_test::tableParts (), 5, 4, 0.01), 0.06);
 }
 
 TEST (SDAUSegmentation, HeavyNoiseHumanoidLegsStayApart)
@@ -346,21 +363,11 @@ TEST (SDAUSegmentation, HeavyNoiseHumanoidLegsStayApart)
   {
     const auto shape = sdau_test::sampleUnion (sdau_test::humanoidParts (), 8000, seed, 0.01);
     const Result r = segment (shape.cloud);
-    std::map<int, std::map<int, std::size_t>> by_truth, by_found;
-    for (std::size_t i = 0; i < r.labels.size (); ++i)
-    {
-      ++by_truth[shape.labels[i]][r.labels[i]];
-      ++by_found[r.labels[i]][shape.labels[i]];
-    }
-    auto largest = [] (const std::map<int, std::size_t>& m) {
-      return std::max_element (m.begin (), m.end (), [] (const auto& x, const auto& y) {
-               return x.second < y.second;
-             })->first;
-    };
-    const int left = largest (by_truth[4]), right = largest (by_truth[5]);
-    EXPECT_NE (left, right) << seed << confusion (r.labels, shape.labels);
-    EXPECT_EQ (largest (by_found[left]), 4) << seed << confusion (r.labels, shape.labels);
-    EXPECT_EQ (largest (by_found[right]), 5) << seed << confusion (r.labels, shape.labels);
+    const int left = ownPart (r.labels, shape.labels, 4);
+    const int right = ownPart (r.labels, shape.labels, 5);
+    EXPECT_GE (left, 0) << seed << confusion (r.labels, shape.labels);
+    EXPECT_GE (right, 0) << seed << confusion (r.labels, shape.labels);
+    EXPECT_NE (left, right) << seed;
   }
 }
 

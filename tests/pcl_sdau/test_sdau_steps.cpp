@@ -512,6 +512,19 @@ TEST (SDAUSteps, GeodesicNoiseFloorDropsShallowTips)
     EXPECT_TRUE (t == 30 || t == 60 || t == 90) << t;
 }
 
+namespace
+{
+// Nodes 0..n-1 in regions of ten consecutive nodes.
+std::vector<int>
+tenPerRegion (int n)
+{
+  std::vector<int> labels (n);
+  for (int i = 0; i < n; ++i)
+    labels[i] = i / 10;
+  return labels;
+}
+} // namespace
+
 TEST (SDAUSteps, MergingSkipsPairsThatOnlyTouch)
 {
   // Regions 0..9, 10..19, 20..29 on a chain with wide, concave boundaries between neighbours
@@ -528,9 +541,7 @@ TEST (SDAUSteps, MergingSkipsPairsThatOnlyTouch)
   for (const int b : {10, 20})
     for (int d = -3; d <= 2; ++d)
       concave[b + d] = 1;
-  std::vector<int> labels (30);
-  for (int i = 0; i < 30; ++i)
-    labels[i] = i / 10;
+  const std::vector<int> labels = tenPerRegion (30);
   std::vector<int> touching = labels;
   EXPECT_EQ (pcl::sdau::mergeNonConcaveRegions (graph, concave, 0.55, 1, touching), 2);
   EXPECT_EQ (touching[0], touching[29]);
@@ -580,9 +591,7 @@ TEST (SDAUSteps, SiblingLimbsAndConfirmedLimbsAreNotMerged)
   std::vector<char> concave (30, 0);
   for (int d = 0; d < 3; ++d)
     concave[9 - d] = 1;
-  std::vector<int> labels (30);
-  for (int i = 0; i < 30; ++i)
-    labels[i] = i / 10;
+  const std::vector<int> labels = tenPerRegion (30);
   std::vector<int> merged = labels;
   EXPECT_EQ (pcl::sdau::mergeNonConcaveRegions (graph, concave, 0.55, 1, merged), 2);
   EXPECT_EQ (merged[10], merged[20]);
