@@ -29,6 +29,31 @@ keepPieceWith (pcl::decomp::DijkstraSearch& search, const std::vector<pcl::index
       labels[v] = to;
 }
 
+// Per ring of geodesic distance (width ring) from the last search's sources: the mean
+// distance of the ring's points from their centroid.
+std::vector<double>
+ringRadii (const pcl::PointCloud<pcl::PointXYZ>& points,
+           const pcl::decomp::DijkstraSearch& search, double ring, std::size_t rings)
+{
+  std::vector<Eigen::Vector3d> centre (rings, Eigen::Vector3d::Zero ());
+  std::vector<double> members (rings, 0.0), radius (rings, 0.0);
+  auto ringOf = [&] (pcl::index_t v) {
+    return std::min (rings - 1, static_cast<std::size_t> (search.distance (v) / ring));
+  };
+  for (const auto v : search.settled ())
+  {
+    centre[ringOf (v)] += points[v].getVector3fMap ().cast<double> ();
+    members[ringOf (v)] += 1.0;
+  }
+  for (std::size_t i = 0; i < rings; ++i)
+    centre[i] /= std::max (1.0, members[i]);
+  for (const auto v : search.settled ())
+    radius[ringOf (v)] +=
+        (points[v].getVector3fMap ().cast<double> () - centre[ringOf (v)]).norm () /
+        members[ringOf (v)];
+  return radius;
+}
+
 // Percentile q of values (reordered).
 double
 percentile (std::vector<double>& values, double q)
@@ -135,49 +160,35 @@ refineLimbBoundaries (const pcl::PointCloud<pcl::PointXYZ>& points,
     for (std::size_t i = 1; i + 1 < rings; ++i)
       smooth[i] = (count[i - 1] + count[i] + count[i + 1]) / 3.0;
 
-    // The limb's perimeter: the median ring of its far 70 % (the tip's cap left out). Only
-    // tubes have one (noise and a bulge let the rings vary by up to 2x); rings that keep
-    // growing (a cone, a ball seen from its pole) leave the part as it is.
+    // Over the limb's far 70 % (the tip's cap left out) only a tube keeps its point count
+    // per ring (noise and a bulge let it vary by up to 2x); rings that keep growing (a cone,
+    // a ball seen from its pole) leave the part as it is.
     const auto first = static_cast<std::size_t> (0.3 * length / ring);
     const auto last = static_cast<std::size_t> (length / ring);
     if (last < first + 3)
       continue;
     std::vector<double> own (smooth.begin () + first, smooth.begin () + last);
-    const double perimeter = percentile (own, 0.5);
     if (percentile (own, 0.8) > 2.0 * percentile (own, 0.2))
       continue;
     // A tube is longer than wide: the rings' radius (mean distance of a ring's points from
     // their centroid) against the limb's length. A head on a neck, whose rings look alike
     // from its equator into the torso, is not one.
-    std::vector<Eigen::Vector3d> centre (last - first, Eigen::Vector3d::Zero ());
-    std::vector<double> members (last - first, 0.0), spread (last - first, 0.0);
-    auto ringOf = [&] (pcl::index_t v) {
-      return static_cast<std::size_t> (search.distance (v) / ring);
-    };
-    for (const auto v : search.settled ())
-      if (ringOf (v) >= first && ringOf (v) < last)
-      {
-        centre[ringOf (v) - first] += points[v].getVector3fMap ().cast<double> ();
-        members[ringOf (v) - first] += 1.0;
-      }
-    for (std::size_t i = 0; i < centre.size (); ++i)
-      centre[i] /= std::max (1.0, members[i]);
-    for (const auto v : search.settled ())
-      if (ringOf (v) >= first && ringOf (v) < last)
-        spread[ringOf (v) - first] +=
-            (points[v].getVector3fMap ().cast<double> () - centre[ringOf (v) - first]).norm () /
-            members[ringOf (v) - first];
-    const double radius = percentile (spread, 0.5);
+    const std::vector<double> radii = ringRadii (points, search, ring, rings);
+    std::vector<double> own_radii (radii.begin () + first, radii.begin () + last);
+    const double radius = percentile (own_radii, 0.5);
     if (length < 3.0 * radius)
       continue;
 
-    // The boundary: the first of two rings wider than the perimeter, from half the limb's
-    // length (or a window before its end) to a window beyond it. The last ring is partial.
+    // The boundary: the first of two rings wider than the limb, from half the limb's length
+    // (or a window before its end) to a window beyond it. The last ring is partial. The
+    // radius tells it better than the point count, which the noise makes vary by 20 %:
+    // on the 1 % star the arms' rings keep their radius to within 5 %, and the first ring
+    // 15 % wider holds the crease.
     const auto from = static_cast<std::size_t> (std::max (0.5 * length, length - window) / ring);
     const auto to = static_cast<std::size_t> (both.max_distance / ring) - 1;
     std::size_t cut = 0;
     for (std::size_t i = std::max<std::size_t> (from, 1); i + 1 < to && cut == 0; ++i)
-      if (std::min (smooth[i], smooth[i + 1]) > (1.0 + tolerance) * perimeter)
+      if (std::min (radii[i], radii[i + 1]) > (1.0 + tolerance) * radius)
         cut = i;
     if (cut == 0)
       continue;

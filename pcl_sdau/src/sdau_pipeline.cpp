@@ -372,7 +372,7 @@ runPipeline (const pcl::PointCloud<pcl::PointXYZ>& points,
   {
     if (par.limb_window_factor > 0.0)
     {
-      refineLimbBoundaries (points, res.graph, s, par.limb_window_factor, 0.5, res.labels,
+      refineLimbBoundaries (points, res.graph, s, par.limb_window_factor, 0.15, res.labels,
                             &body_of);
       renumberCarrying (res.labels, body_of);
     }
@@ -385,7 +385,7 @@ runPipeline (const pcl::PointCloud<pcl::PointXYZ>& points,
   // Limbs that merging made (pieces of one limb) get their boundaries too.
   if (par.limb_window_factor > 0.0 && heavy_noise)
   {
-    refineLimbBoundaries (points, res.graph, s, par.limb_window_factor, 0.5, res.labels);
+    refineLimbBoundaries (points, res.graph, s, par.limb_window_factor, 0.15, res.labels);
     mergeSmallRegions (res.graph, min_size, res.labels);
   }
   res.timings.merging = clock.lap ();

@@ -150,7 +150,8 @@ namespace
 {
 // The generated samples NAME_cloud[SUFFIX].pcd with NAME_cloud.labels; false when absent.
 bool
-checkGeneratedSamples (const std::vector<std::string>& suffixes)
+checkGeneratedSamples (const std::vector<std::string>& suffixes,
+                       const std::vector<std::string>& names = {"table", "star", "humanoid"})
 {
   const std::filesystem::path dir (SHAPE_DECOMP_SAMPLES_DIR);
   const std::vector<std::pair<std::string, std::size_t>> shapes{
@@ -159,6 +160,8 @@ checkGeneratedSamples (const std::vector<std::string>& suffixes)
   for (const auto& [name, expected] : shapes)
     for (const std::string& suffix : suffixes)
     {
+      if (std::find (names.begin (), names.end (), name) == names.end ())
+        continue;
       const auto pcd = dir / (name + "_cloud" + suffix + ".pcd");
       const auto truth = dir / (name + "_cloud.labels");
       if (!std::filesystem::exists (pcd) || !std::filesystem::exists (truth))
@@ -184,19 +187,26 @@ TEST (SDAUSegmentation, GeneratedSamples)
     GTEST_SKIP () << "no generated samples in " << SHAPE_DECOMP_SAMPLES_DIR;
 }
 
-// Known failure: with 1 % noise (sigma about one spacing) the part counts are right and the
-// table passes (1-RI 0.018, OnePercentNoiseTableKeepsItsParts), the star and the humanoid
-// not quite: star 0.057 (the arms take 86 to 193 points of the body each: the rings widen
-// gradually where an arm joins the ball, so the limb boundary lands past the crease),
-// humanoid 0.064 (a leg takes 213 torso points, the torso keeps 235 of the arms'). Before
-// the limb boundaries: table 0.074, star 0.060, humanoid 0.112; before the heavy-noise
-// markers the star had 10 parts and the humanoid 5. Tried without success (global
-// settings; docs/BENCHMARKS.md): concave penalty 5 or 50, noise factor 0.3 or 1, merge
-// threshold 0.7, geodesic markers only, MLS smoothing of the positions before the fits,
-// min-cut boundaries in a band weighted by concavity, segmenting a voxel-averaged cloud.
-TEST (SDAUSegmentation, DISABLED_GeneratedSamplesOnePercentNoise)
+TEST (SDAUSegmentation, GeneratedTableAndStarOnePercentNoise)
 {
-  if (!checkGeneratedSamples ({"_noise1"}))
+  // With 1 % noise (sigma about one spacing): table 1-RI 0.018, star 0.042. The star's arms
+  // took 86 to 224 points of the ball each (0.057) while the limb boundaries went by the
+  // rings' point counts, which widen gradually where an arm joins the ball; the rings'
+  // radius holds the crease to about a ring.
+  if (!checkGeneratedSamples ({"_noise1"}, {"table", "star"}))
+    GTEST_SKIP () << "no generated samples in " << SHAPE_DECOMP_SAMPLES_DIR;
+}
+
+// Known failure: the generated humanoid with 1 % noise has its 6 parts but 1-RI 0.058 (a
+// leg takes about 200 torso points, the torso keeps about 100 of each arm's). Before the
+// limb boundaries 0.112; before the heavy-noise markers it had 5 parts. Tried without
+// success (global settings; docs/BENCHMARKS.md): concave penalty 5 or 50, noise factor 0.3
+// or 1, merge threshold 0.7, geodesic markers only, MLS smoothing of the positions before
+// the fits, min-cut boundaries in a band weighted by concavity, segmenting a voxel-averaged
+// cloud.
+TEST (SDAUSegmentation, DISABLED_GeneratedHumanoidOnePercentNoise)
+{
+  if (!checkGeneratedSamples ({"_noise1"}, {"humanoid"}))
     GTEST_SKIP () << "no generated samples in " << SHAPE_DECOMP_SAMPLES_DIR;
 }
 

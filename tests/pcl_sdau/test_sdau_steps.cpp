@@ -439,7 +439,7 @@ TEST (SDAUSteps, LimbBoundariesMoveToWhereTheCrossSectionWidens)
     }
     ASSERT_GT (sdau_test::randIndexError (labels, shape.labels), 0.05);
     const LimbBoundaryStats stats =
-        refineLimbBoundaries (*shape.cloud, graph, spacing, 30.0, 0.5, labels);
+        refineLimbBoundaries (*shape.cloud, graph, spacing, 30.0, 0.15, labels);
     EXPECT_EQ (stats.limbs, 4u) << short_limbs;
     EXPECT_EQ (stats.moved, 4u) << short_limbs;
     EXPECT_LT (sdau_test::randIndexError (labels, shape.labels), 0.03) << short_limbs;
@@ -469,7 +469,7 @@ TEST (SDAUSteps, LimbBoundariesKeepBallsAndInnerParts)
     const Knn k = knn (shape->cloud, 20);
     std::vector<int> labels = shape->labels;
     const LimbBoundaryStats stats = refineLimbBoundaries (
-        *shape->cloud, buildKnnGraph (k.nn, k.d2, 0.0), meanSpacing (k.nn, k.d2), 30.0, 0.5,
+        *shape->cloud, buildKnnGraph (k.nn, k.d2, 0.0), meanSpacing (k.nn, k.d2), 30.0, 0.15,
         labels);
     if (shape == &ball)
     {

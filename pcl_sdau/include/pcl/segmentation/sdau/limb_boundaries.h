@@ -26,21 +26,22 @@ struct LimbBoundaryStats
   *
   * Heavy noise blurs the concave crease where a limb meets the body, so the minima rule stops
   * the limb's growth short of it. The cross-section does not blur: walking from the limb's tip
-  * (its point farthest from the body), the number of points per geodesic ring (2 spacings
-  * wide) stays at the limb's perimeter along the limb and rises where the rings spread over
-  * the body. The new boundary is the first of two rings wider than (1 + tolerance) times the
-  * limb's median ring, searched from half the limb's length to window spacings beyond its
-  * old end. A limb is a part sharing at least 90 % of its boundary arcs with one neighbour
-  * (its body; noise lets two legs touch at the crotch), whose rings vary by at most 2x (no
-  * cone, no ball seen from its pole) and which is at least 3 ring radii long (a head on a
-  * neck looks like a tube from its equator into the torso). Both parts are kept connected.
+  * (its point farthest from the body), the radius of every geodesic ring (2 spacings wide;
+  * the mean distance of its points from their centroid) stays at the limb's along the limb
+  * and grows where the rings spread over the body. The new boundary is the first of two rings
+  * wider than (1 + tolerance) times the limb's median ring radius, searched from half the
+  * limb's length to window spacings beyond its old end. A limb is a part sharing at least
+  * 90 % of its boundary arcs with one neighbour (its body; noise lets two legs touch at the
+  * crotch), whose rings' point counts vary by at most 2x (no cone, no ball seen from its
+  * pole) and which is at least 3 ring radii long (a head on a neck looks like a tube from its
+  * equator into the torso). Both parts are kept connected.
   * O(sum over limbs of (limb + window area) log n): two Dijkstra searches per limb.
   * \param[in] points the points of the graph's nodes
   * \param[in] graph the kNN graph (weights: distances)
   * \param[in] spacing the mean point spacing (ring width and window unit)
   * \param[in] window_factor half width of the search window, in spacings
-  * \param[in] tolerance a ring is wider than the limb when it holds more than
-  *            (1 + tolerance) times the limb's median ring
+  * \param[in] tolerance a ring is wider than the limb when its radius exceeds
+  *            (1 + tolerance) times the limb's median ring radius (0.15 in the pipeline)
   * \param[in,out] labels one label per point, >= 0
   * \param[out] body_of optional, per label: the body of a limb whose cross-section was found
   *             to widen into it (moved or not), -1 for the other labels
