@@ -54,6 +54,44 @@ ringRadii (const pcl::PointCloud<pcl::PointXYZ>& points,
   return radius;
 }
 
+bool
+isSet (const std::vector<char>& flags, int label)
+{
+  return label >= 0 && static_cast<std::size_t> (label) < flags.size () && flags[label] != 0;
+}
+
+// The first of two rings in [from, to) whose radius exceeds wide (0: none).
+double
+widening (const std::vector<double>& radii, std::size_t from, std::size_t to, double wide)
+{
+  for (std::size_t i = std::max<std::size_t> (from, 1); i + 1 < to && i + 1 < radii.size (); ++i)
+    if (std::min (radii[i], radii[i + 1]) > wide)
+      return static_cast<double> (i);
+  return 0.0;
+}
+
+// A ball on a neck: from the widest ring up to ring last + 2, the narrowest ring before the
+// rings grow (1 + tolerance) times wider than it; a waist when it is at least 15 % narrower
+// (the 1 % humanoid's head: 8.0 spacings at its equator, 6.8 at the neck against the
+// torso). Returns the middle of the waist ring, or 0.
+double
+waist (const std::vector<double>& radii, std::size_t last, std::size_t from, std::size_t to,
+       double tolerance)
+{
+  std::size_t widest = 1;
+  for (std::size_t i = 1; i <= last + 2 && i + 1 < to; ++i)
+    if (radii[i] > radii[widest])
+      widest = i;
+  std::size_t narrowest = 0;
+  for (std::size_t i = widest + 1; i + 1 < to && radii[i] <= (1.0 + tolerance) * radii[widest];
+       ++i)
+    if (narrowest == 0 || radii[i] < radii[narrowest])
+      narrowest = i;
+  if (narrowest < from || narrowest == 0 || !(radii[narrowest] < 0.85 * radii[widest]))
+    return 0.0;
+  return static_cast<double> (narrowest) + 0.5;
+}
+
 // Percentile q of values (reordered).
 double
 percentile (std::vector<double>& values, double q)
@@ -67,7 +105,8 @@ percentile (std::vector<double>& values, double q)
 LimbBoundaryStats
 refineLimbBoundaries (const pcl::PointCloud<pcl::PointXYZ>& points,
                       const pcl::decomp::CsrGraph& graph, double spacing, double window_factor,
-                      double tolerance, std::vector<int>& labels, std::vector<int>* body_of)
+                      double tolerance, std::vector<int>& labels, std::vector<int>* body_of,
+                      const std::vector<char>* elongated, const pcl::Indices* extremities)
 {
   LimbBoundaryStats stats;
   const std::size_t n = graph.numNodes ();
@@ -82,6 +121,9 @@ refineLimbBoundaries (const pcl::PointCloud<pcl::PointXYZ>& points,
   // One pass: the arcs every part shares with each neighbour, and its boundary points. A
   // limb shares at least 90 % of its boundary arcs with one neighbour, its body (noise
   // bridges narrow gaps, so two legs may touch at the crotch).
+  std::vector<std::size_t> size (parts, 0);
+  for (const int l : labels)
+    ++size[l];
   std::vector<std::map<int, std::size_t>> shared (parts);
   std::vector<std::vector<std::pair<pcl::index_t, int>>> boundary (parts);
   for (std::size_t u = 0; u < n; ++u)
@@ -104,17 +146,27 @@ refineLimbBoundaries (const pcl::PointCloud<pcl::PointXYZ>& points,
   std::vector<pcl::index_t> sources;
   for (int a = 0; a < parts; ++a)
   {
+    // The body: the neighbour sharing the most arcs, one that is not elongated if there is
+    // one; arcs to the other elongated neighbours of an elongated part do not count (another
+    // limb, touching this one through the noise).
+    const bool limb_like = elongated && isSet (*elongated, a);
     int b = -1;
-    std::size_t total = 0, most = 0;
-    for (const auto& [l, arcs] : shared[a])
+    std::size_t most = 0;
+    for (const bool stout_only : {true, false})
     {
-      total += arcs;
-      if (arcs > most)
-      {
-        most = arcs;
-        b = l;
-      }
+      for (const auto& [l, arcs] : shared[a])
+        if ((!stout_only || !limb_like || !isSet (*elongated, l)) && arcs > most)
+        {
+          most = arcs;
+          b = l;
+        }
+      if (b >= 0)
+        break;
     }
+    std::size_t total = 0;
+    for (const auto& [l, arcs] : shared[a])
+      if (l == b || !limb_like || !isSet (*elongated, l))
+        total += arcs;
     if (b < 0 || static_cast<double> (most) < 0.9 * static_cast<double> (total))
       continue;
     // A move of an earlier limb changes this part only when this part was its body.
@@ -161,51 +213,59 @@ refineLimbBoundaries (const pcl::PointCloud<pcl::PointXYZ>& points,
       smooth[i] = (count[i - 1] + count[i] + count[i + 1]) / 3.0;
 
     // Over the limb's far 70 % (the tip's cap left out) only a tube keeps its point count
-    // per ring (noise and a bulge let it vary by up to 2x); rings that keep growing (a cone,
-    // a ball seen from its pole) leave the part as it is.
+    // per ring (noise and a bulge let it vary by up to 2x), and a tube is longer than wide:
+    // at least 3 times its rings' median radius (mean distance of a ring's points from their
+    // centroid). The radius tells the boundary better than the point count, which the noise
+    // makes vary by 20 %: on the 1 % star the arms' rings keep their radius to within 5 %.
     const auto first = static_cast<std::size_t> (0.3 * length / ring);
     const auto last = static_cast<std::size_t> (length / ring);
     if (last < first + 3)
       continue;
     std::vector<double> own (smooth.begin () + first, smooth.begin () + last);
-    if (percentile (own, 0.8) > 2.0 * percentile (own, 0.2))
-      continue;
-    // A tube is longer than wide: the rings' radius (mean distance of a ring's points from
-    // their centroid) against the limb's length. A head on a neck, whose rings look alike
-    // from its equator into the torso, is not one.
+    const bool steady = percentile (own, 0.8) <= 2.0 * percentile (own, 0.2);
     const std::vector<double> radii = ringRadii (points, search, ring, rings);
     std::vector<double> own_radii (radii.begin () + first, radii.begin () + last);
     const double radius = percentile (own_radii, 0.5);
-    if (length < 3.0 * radius)
-      continue;
-
-    // The boundary: the first of two rings wider than the limb, from half the limb's length
-    // (or a window before its end) to a window beyond it. The last ring is partial. The
-    // radius tells it better than the point count, which the noise makes vary by 20 %:
-    // on the 1 % star the arms' rings keep their radius to within 5 %, and the first ring
-    // 15 % wider holds the crease.
+    // The boundary is searched from half the limb's length (or a window before its end) to
+    // a window beyond it; the last ring is partial.
     const auto from = static_cast<std::size_t> (std::max (0.5 * length, length - window) / ring);
     const auto to = static_cast<std::size_t> (both.max_distance / ring) - 1;
-    std::size_t cut = 0;
-    for (std::size_t i = std::max<std::size_t> (from, 1); i + 1 < to && cut == 0; ++i)
-      if (std::min (radii[i], radii[i + 1]) > (1.0 + tolerance) * radius)
-        cut = i;
-    if (cut == 0)
+    double limit = 0.0;
+    if (steady && length >= 3.0 * radius)
+      limit = widening (radii, from, to, (1.0 + tolerance) * radius) * ring;
+    else if (size[a] < size[b]) // sizes before any move
+      limit = waist (radii, last, from, to, tolerance) * ring;
+    if (!(limit > 0.0))
       continue;
-    const double limit = static_cast<double> (cut) * ring;
 
-    // A boundary moves; a limb is not split: when more than a quarter of it would go to the
-    // body, the widening is another limb fused to this one (two legs in one part), not the
-    // body, and the part stays as it is.
+    // A boundary moves; a limb is not split. A move is refused when it would give more than
+    // half of the part to the body, or give it another extremity that lies far (half the
+    // limb's length beyond the new boundary, or beyond the walk): that widening is another
+    // limb fused to this one (two legs in one part), not the body. Legs that took the bottom
+    // of the torso (seeds 1 and 3 of the 1 % humanoid: 373 and 507 torso points, a quarter
+    // and a third of the part) give it back.
     const std::vector<pcl::index_t> touched = search.settled ();
-    std::size_t changed = 0, lost = 0;
+    std::size_t changed = 0, lost = 0, reached = 0;
+    bool far = false;
     for (const auto v : touched)
     {
       const int want = search.distance (v) < limit ? a : b;
       changed += labels[v] != want;
       lost += labels[v] == a && want == b;
+      if (labels[v] == a)
+      {
+        ++reached;
+        far = far || search.distance (v) > limit + 0.5 * length;
+      }
     }
-    if (4 * lost > limb_size)
+    far = far || reached < limb_size;
+    bool gives_extremity = extremities == nullptr;
+    if (extremities)
+      for (const auto e : *extremities)
+        gives_extremity = gives_extremity ||
+                          (e >= 0 && static_cast<std::size_t> (e) < n && labels[e] == a &&
+                           !(search.isSettled (e) && search.distance (e) < limit));
+    if (2 * lost > limb_size || (far && gives_extremity))
       continue;
     if (body_of)
       (*body_of)[a] = b;

@@ -225,7 +225,7 @@ runPipeline (const pcl::PointCloud<pcl::PointXYZ>& points,
 
   // 5-7. Markers.
   const double d_th = par.marker_distance_factor * s;
-  pcl::Indices markers;
+  pcl::Indices markers, tips;
   if (!user_markers.empty ())
     markers = user_markers;
   else
@@ -269,7 +269,7 @@ runPipeline (const pcl::PointCloud<pcl::PointXYZ>& points,
       // made by noise rose up to 3.3 layer thicknesses above their saddles, real tips 6 or
       // more (the table's corners; limbs more). Heavy noise sets a floor of 4 thicknesses.
       const double tip_floor = heavy_noise ? 4.0 * res.noise_thickness : 0.0;
-      const pcl::Indices tips = findGeodesicExtremities (
+      tips = findGeodesicExtremities (
           res.graph, par.geodesic_sources, par.geodesic_persistence, min_component, field,
           par.scan_order, tip_floor);
       // Geodesic tips first: they are 3D extremities, view-independent.
@@ -358,22 +358,24 @@ runPipeline (const pcl::PointCloud<pcl::PointXYZ>& points,
   res.timings.growing = clock.lap ();
 
   mergeSmallRegions (res.graph, min_size, res.labels);
-  // Heavy noise: the limb boundaries first (sdau/limb_boundaries.h); a limb whose
-  // cross-section widens into its body is never merged into it, and two elongated regions
-  // on one body (legs touching at the crotch through the noise) stay apart: their
-  // boundaries are 0.28 to 0.53 concave while boundaries that must merge reach 0.39, so the
-  // concave fraction cannot tell them apart. Long arcs also bridge narrow gaps: the legs of
-  // the generated humanoid touched across the crotch in 25 arcs (4 % of either leg's
-  // boundary, 0.48 concave), so pairs sharing less than 10 % of the smaller region's
-  // boundary only touch.
+  // Heavy noise: the limb boundaries first (sdau/limb_boundaries.h; the elongated regions
+  // tell it which touching neighbours are other limbs, the geodesic tips which moves would
+  // give another limb away). A limb whose cross-section widens into its body is never merged
+  // into it, and two elongated regions on one body (legs touching at the crotch through the
+  // noise) stay apart: their boundaries are 0.28 to 0.53 concave while boundaries that must
+  // merge reach 0.39, so the concave fraction cannot tell them apart. Long arcs also bridge
+  // narrow gaps: the legs of the generated humanoid touched across the crotch in 25 arcs (4 %
+  // of either leg's boundary, 0.48 concave), so pairs sharing less than 10 % of the smaller
+  // region's boundary only touch.
   std::vector<char> limbs;
   std::vector<int> body_of;
   if (heavy_noise)
   {
     if (par.limb_window_factor > 0.0)
     {
+      const std::vector<char> elongated = elongatedRegions (points, res.labels, 2.0);
       refineLimbBoundaries (points, res.graph, s, par.limb_window_factor, 0.15, res.labels,
-                            &body_of);
+                            &body_of, &elongated, &tips);
       renumberCarrying (res.labels, body_of);
     }
     limbs = elongatedRegions (points, res.labels, 2.0);
@@ -385,7 +387,8 @@ runPipeline (const pcl::PointCloud<pcl::PointXYZ>& points,
   // Limbs that merging made (pieces of one limb) get their boundaries too.
   if (par.limb_window_factor > 0.0 && heavy_noise)
   {
-    refineLimbBoundaries (points, res.graph, s, par.limb_window_factor, 0.15, res.labels);
+    refineLimbBoundaries (points, res.graph, s, par.limb_window_factor, 0.15, res.labels,
+                          nullptr, nullptr, &tips);
     mergeSmallRegions (res.graph, min_size, res.labels);
   }
   res.timings.merging = clock.lap ();

@@ -128,7 +128,7 @@ TEST (SDAUSegmentation, LightNoiseKeepsTheParts)
 
 TEST (SDAUSegmentation, HeavyNoiseTableAndStarKeepTheirParts)
 {
-  // 1 % of the diagonal, sigma about one spacing (now 0.019 and 0.042). Before the limb
+  // 1 % of the diagonal, sigma about one spacing (now 0.015 and 0.038). Before the limb
   // boundaries (heavy-noise markers already in): table 1-RI 0.100 (the legs' tops went to the top), star 0.072 (the
   // arms' roots went to the body); before the heavy-noise markers the star had 7 parts.
   expectParts (sdau_test::sampleUnion (sdau_test::tableParts (), 8000, 2, 0.01), 5, "table");
@@ -136,10 +136,11 @@ TEST (SDAUSegmentation, HeavyNoiseTableAndStarKeepTheirParts)
 }
 
 // Known failure at 1 %: the humanoid has its 6 parts, every true part the majority of its
-// own, but 1-RI 0.075: 234 of the head's 854 points stay with the torso (a ball on a neck
-// is no tube, so the limb boundaries leave it; noise arcs bridge the neck) and the legs,
-// which touch at the crotch through the noise, trade about 300 points with the torso. On
-// seeds 1 to 8, 4 give 6 parts (the others lose a limb to the torso), none 1-RI < 0.05.
+// own, but 1-RI 0.060 (0.075 before the head was cut at its neck and the legs that touch
+// at the crotch were taken for limbs): the left leg's boundary lands 1 to 2 rings low on
+// its outer side (153 of its points stay with the torso; the crease is slanted, the rings
+// are not), the head takes 62 torso points. On seeds 1 to 8, 7 give 6 parts, 3 of them
+// 1-RI < 0.05 (HeavyNoiseHumanoidHasSixPartsOnMostClouds).
 TEST (SDAUSegmentation, DISABLED_HeavyNoiseHumanoidKeepsItsParts)
 {
   expectParts (sdau_test::sampleUnion (sdau_test::humanoidParts (), 8000, 2, 0.01), 6,
@@ -197,13 +198,13 @@ TEST (SDAUSegmentation, GeneratedTableAndStarOnePercentNoise)
     GTEST_SKIP () << "no generated samples in " << SHAPE_DECOMP_SAMPLES_DIR;
 }
 
-// Known failure: the generated humanoid with 1 % noise has its 6 parts but 1-RI 0.058 (a
-// leg takes about 200 torso points, the torso keeps about 100 of each arm's). Before the
-// limb boundaries 0.112; before the heavy-noise markers it had 5 parts. Tried without
-// success (global settings; docs/BENCHMARKS.md): concave penalty 5 or 50, noise factor 0.3
-// or 1, merge threshold 0.7, geodesic markers only, MLS smoothing of the positions before
-// the fits, min-cut boundaries in a band weighted by concavity, segmenting a voxel-averaged
-// cloud.
+// Known failure: the generated humanoid with 1 % noise has its 6 parts but 1-RI 0.056 (the
+// torso keeps 102 and 155 of the arms' points and 156 of the legs'). Before the limb
+// boundaries 0.112; before the heavy-noise markers it had 5 parts. Tried without success
+// (global settings; docs/BENCHMARKS.md): concave penalty 5 or 50, noise factor 0.3 or 1,
+// merge threshold 0.7, geodesic markers only, MLS smoothing of the positions before the
+// fits, min-cut boundaries in a band weighted by concavity, segmenting a voxel-averaged
+// cloud, an axis-distance test for the points near a limb's boundary.
 TEST (SDAUSegmentation, DISABLED_GeneratedHumanoidOnePercentNoise)
 {
   if (!checkGeneratedSamples ({"_noise1"}, {"humanoid"}))
@@ -391,6 +392,24 @@ TEST (SDAUSegmentation, HeavyNoiseHumanoidFindsEveryLimb)
   EXPECT_EQ (r.parts, 6u) << table;
   EXPECT_EQ (partsFound (r.labels, shape.labels), 6) << table;
   EXPECT_LT (sdau_test::randIndexError (r.labels, shape.labels), 0.1) << table;
+}
+
+TEST (SDAUSegmentation, HeavyNoiseHumanoidHasSixPartsOnMostClouds)
+{
+  // Seeds 1 to 8 at 1 %: 6 parts on 4 of 8, mean 1-RI 0.148 before the limb boundaries
+  // took legs touching each other for limbs, gave back torso the legs had taken and cut a
+  // head at its neck; now 7 of 8 and 0.082 (a leg still merges into the torso on seed 7).
+  int six = 0;
+  double sum = 0.0;
+  for (int seed = 1; seed <= 8; ++seed)
+  {
+    const auto shape = sdau_test::sampleUnion (sdau_test::humanoidParts (), 8000, seed, 0.01);
+    const Result r = segment (shape.cloud);
+    six += r.parts == 6;
+    sum += sdau_test::randIndexError (r.labels, shape.labels);
+  }
+  EXPECT_GE (six, 7);
+  EXPECT_LT (sum / 8.0, 0.1);
 }
 
 TEST (SDAUSegmentation, OnePercentNoiseSamplesKeepTheirPartCounts)

@@ -621,3 +621,127 @@ TEST (SDAUSteps, ElongatedRegionsAreLongerThanTwiceTheirWidth)
   const std::vector<char> elongated = elongatedRegions (*shape.cloud, shape.labels, 2.0);
   EXPECT_EQ (elongated, (std::vector<char>{0, 1, 0})); // plate, leg, ball
 }
+
+namespace
+{
+// The humanoid's torso with its head and legs (parts 0, 1, 2, 3), 1 % noise.
+sdau_test::LabelledCloud
+torsoHeadLegs ()
+{
+  const auto all = sdau_test::humanoidParts ();
+  return sdau_test::sampleUnion ({all[0], all[1], all[4], all[5]}, 6000, 2, 0.01);
+}
+
+struct Graph
+{
+  pcl::decomp::CsrGraph graph;
+  double spacing;
+};
+
+Graph
+graphOf (const sdau_test::LabelledCloud& shape)
+{
+  const Knn k = knn (shape.cloud, 20);
+  return {buildKnnGraph (k.nn, k.d2, 0.0), meanSpacing (k.nn, k.d2)};
+}
+} // namespace
+
+// The humanoid's feet: the lowest point of each leg (parts 2 and 3).
+pcl::Indices
+feetOf (const sdau_test::LabelledCloud& shape)
+{
+  pcl::Indices feet;
+  for (int leg = 2; leg < 4; ++leg)
+  {
+    pcl::index_t lowest = -1;
+    for (std::size_t i = 0; i < shape.labels.size (); ++i)
+      if (shape.labels[i] == leg &&
+          (lowest < 0 || (*shape.cloud)[i].z < (*shape.cloud)[lowest].z))
+        lowest = static_cast<pcl::index_t> (i);
+    feet.push_back (lowest);
+  }
+  return feet;
+}
+
+TEST (SDAUSteps, LimbBoundariesFindTheNeckOfABall)
+{
+  // The head stopped above its equator (441 of its 740 points): it is no tube, but its
+  // rings narrow from the equator to the neck and widen on the torso; the boundary moves to
+  // the narrowest ring.
+  const auto shape = torsoHeadLegs ();
+  const Graph g = graphOf (shape);
+  std::vector<int> labels = shape.labels;
+  for (std::size_t i = 0; i < labels.size (); ++i)
+    if (labels[i] == 1 && (*shape.cloud)[i].z < 1.12f)
+      labels[i] = 0;
+  ASSERT_LT (double (partSizes (labels, 4)[1]), 0.7 * double (partSizes (shape.labels, 4)[1]));
+  refineLimbBoundaries (*shape.cloud, g.graph, g.spacing, 30.0, 0.15, labels);
+  const double truth = double (partSizes (shape.labels, 4)[1]);
+  EXPECT_NEAR (double (partSizes (labels, 4)[1]), truth, 0.12 * truth);
+  EXPECT_LT (sdau_test::randIndexError (labels, shape.labels), 0.05);
+}
+
+TEST (SDAUSteps, LimbBoundariesGiveBackTheBodyButNoOtherLimb)
+{
+  // A leg that took the lower half of the torso's right side (740 points, reaching half a
+  // leg beyond the crotch) gives it back when the shape's extremities show that no other
+  // limb is in it; without them the move is refused. Two legs in one part keep it: the
+  // other foot lies far beyond the first one's boundary.
+  const auto shape = torsoHeadLegs ();
+  const Graph g = graphOf (shape);
+  const pcl::Indices feet = feetOf (shape);
+  const double truth = double (partSizes (shape.labels, 4)[3]);
+  for (const bool with_feet : {false, true})
+  {
+    std::vector<int> labels = shape.labels;
+    for (std::size_t i = 0; i < labels.size (); ++i)
+      if (labels[i] == 0 && (*shape.cloud)[i].z < 0.4f && (*shape.cloud)[i].x > 0.0f)
+        labels[i] = 3;
+    const auto before = partSizes (labels, 4)[3];
+    ASSERT_GT (double (before), 1.5 * truth);
+    const std::vector<char> elongated = elongatedRegions (*shape.cloud, labels, 2.0);
+    refineLimbBoundaries (*shape.cloud, g.graph, g.spacing, 30.0, 0.15, labels, nullptr,
+                          &elongated, with_feet ? &feet : nullptr);
+    if (with_feet)
+      EXPECT_NEAR (double (partSizes (labels, 4)[3]), truth, 0.05 * truth);
+    else
+      EXPECT_EQ (partSizes (labels, 4)[3], before);
+  }
+  std::vector<int> fused = shape.labels;
+  for (auto& l : fused)
+    if (l == 3)
+      l = 2;
+  const std::vector<char> elongated = elongatedRegions (*shape.cloud, fused, 2.0);
+  const auto legs = partSizes (fused, 4)[2];
+  refineLimbBoundaries (*shape.cloud, g.graph, g.spacing, 30.0, 0.15, fused, nullptr,
+                        &elongated, &feet);
+  EXPECT_EQ (partSizes (fused, 4)[2], legs);
+}
+
+TEST (SDAUSteps, LimbBoundariesOfLegsThatTouch)
+{
+  // Both legs took the torso's points next to the crotch (|x| < 0.06, z < 0.05), so they
+  // touch along x = 0: an elongated part's arcs to another elongated part do not count
+  // against its body, and both legs give the points back.
+  const auto shape = torsoHeadLegs ();
+  const Graph g = graphOf (shape);
+  for (const bool with_hint : {false, true})
+  {
+    std::vector<int> labels = shape.labels;
+    for (std::size_t i = 0; i < labels.size (); ++i)
+    {
+      const Eigen::Vector3f p = (*shape.cloud)[i].getVector3fMap ();
+      if (labels[i] == 0 && std::abs (p.x ()) < 0.06f && p.z () < 0.05f)
+        labels[i] = p.x () < 0.0f ? 2 : 3;
+    }
+    const std::vector<char> elongated = elongatedRegions (*shape.cloud, labels, 2.0);
+    refineLimbBoundaries (*shape.cloud, g.graph, g.spacing, 30.0, 0.15, labels, nullptr,
+                          with_hint ? &elongated : nullptr, nullptr);
+    const auto truth = partSizes (shape.labels, 4), found = partSizes (labels, 4);
+    for (int leg = 2; leg < 4; ++leg)
+      if (with_hint)
+        EXPECT_NEAR (double (found[leg]), double (truth[leg]), 0.02 * double (truth[leg]));
+      else // no limb: 90 % of the legs' boundaries is not with the torso
+        EXPECT_GT (double (found[leg]), 1.04 * double (truth[leg]));
+  }
+}

@@ -25,16 +25,22 @@ struct LimbBoundaryStats
 /** \brief Move the boundary of every limb to where its cross-section widens into the body.
   *
   * Heavy noise blurs the concave crease where a limb meets the body, so the minima rule stops
-  * the limb's growth short of it. The cross-section does not blur: walking from the limb's tip
-  * (its point farthest from the body), the radius of every geodesic ring (2 spacings wide;
-  * the mean distance of its points from their centroid) stays at the limb's along the limb
-  * and grows where the rings spread over the body. The new boundary is the first of two rings
-  * wider than (1 + tolerance) times the limb's median ring radius, searched from half the
-  * limb's length to window spacings beyond its old end. A limb is a part sharing at least
-  * 90 % of its boundary arcs with one neighbour (its body; noise lets two legs touch at the
-  * crotch), whose rings' point counts vary by at most 2x (no cone, no ball seen from its
-  * pole) and which is at least 3 ring radii long (a head on a neck looks like a tube from its
-  * equator into the torso). Both parts are kept connected.
+  * the limb's growth short of it or lets it run over. The cross-section does not blur:
+  * walking from the limb's tip (its point farthest from the body) through the limb and its
+  * body, the radius of every geodesic ring (2 spacings wide; the mean distance of its points
+  * from their centroid) stays at the limb's along a tube and grows where the rings spread
+  * over the body. The new boundary is the first of two rings wider than (1 + tolerance)
+  * times the limb's median ring radius, searched from half the limb's length to window
+  * spacings beyond its old end. A part that is no tube but smaller than its body (a ball on
+  * a neck) gets its boundary at the narrowest ring after its widest one, when that ring is
+  * at least 15 % narrower.
+  *
+  * A limb is a part sharing at least 90 % of its boundary arcs with one neighbour, its body
+  * (arcs between two elongated parts do not count: noise lets two legs touch at the crotch).
+  * A tube's rings' point counts vary by at most 2x (no cone, no ball seen from its pole) and
+  * it is at least 3 ring radii long. A move may give at most half of the part to the body,
+  * and no extremity lying far beyond the new boundary (that is another limb fused to this
+  * one). Both parts are kept connected.
   * O(sum over limbs of (limb + window area) log n): two Dijkstra searches per limb.
   * \param[in] points the points of the graph's nodes
   * \param[in] graph the kNN graph (weights: distances)
@@ -45,12 +51,17 @@ struct LimbBoundaryStats
   * \param[in,out] labels one label per point, >= 0
   * \param[out] body_of optional, per label: the body of a limb whose cross-section was found
   *             to widen into it (moved or not), -1 for the other labels
+  * \param[in] elongated optional, per label: elongated parts (elongatedRegions)
+  * \param[in] extremities optional: the shape's extremities (geodesic tips); without them
+  *            every part is taken to hold one beyond its walk
   */
 LimbBoundaryStats
 refineLimbBoundaries (const pcl::PointCloud<pcl::PointXYZ>& points,
                       const pcl::decomp::CsrGraph& graph, double spacing, double window_factor,
                       double tolerance, std::vector<int>& labels,
-                      std::vector<int>* body_of = nullptr);
+                      std::vector<int>* body_of = nullptr,
+                      const std::vector<char>* elongated = nullptr,
+                      const pcl::Indices* extremities = nullptr);
 
 } // namespace sdau
 } // namespace pcl
