@@ -274,12 +274,14 @@ public:
 
   /** \brief Limb boundaries by cross-section (beyond the paper), applied under heavy noise
     * only (median k_p > 0.05, see setNoiseNeighbourFactor): noise blurs the crease where a
-    * limb (a part with one neighbour) meets the body, and the minima rule stops the limb
-    * short of it. Walking rings of geodesic distance from the limb's tip, the boundary moves
-    * to the first ring 1.5 times wider than the limb's median ring, searched within this
-    * many spacings of the old boundary (sdau/limb_boundaries.h). Tubes only: a part whose
-    * rings keep growing (a ball) stays as it is. Default 30; 0 disables. On clean clouds the
-    * crease is sharper than the rings, so the rule is off there. */
+    * limb (a part with one main neighbour) meets the body, and the minima rule stops the
+    * limb short of it or lets it run over. Walking rings of geodesic distance from the limb's
+    * tip, the boundary moves to the first ring whose radius is 15 % above the limb's median
+    * ring radius, searched within this many spacings beyond the old boundary
+    * (sdau/limb_boundaries.h); a part that is no tube but has a waist (a head on its neck)
+    * is cut at the waist. Default 40 (30 left half an arm short of its body on one of the
+    * 1 % humanoids); 0 disables. On clean clouds the crease is sharper than the rings, so the
+    * rule is off there. */
   void
   setLimbWindowFactor (double spacings) { limb_window_factor_ = spacings; }
 
@@ -405,7 +407,7 @@ private:
   double variation_threshold_ = 0.34;
   double merge_concave_fraction_ = 0.55;
   double fold_angle_ = 40.0;
-  double limb_window_factor_ = 30.0;
+  double limb_window_factor_ = 40.0;
   double min_part_fraction_ = 0.01;
   unsigned int threads_ = 1;
   int noise_neighbour_factor_ = 8;

@@ -54,7 +54,7 @@ struct PipelineParameters
   double min_part_fraction = 0.01;
   unsigned int threads = 1; ///< 0 = automatic
   int noise_neighbour_factor = 8; ///< wider fits under heavy noise (<= 1: off)
-  double limb_window_factor = 30.0; ///< limb boundaries by cross-section under heavy noise (0: off)
+  double limb_window_factor = 40.0; ///< limb boundaries by cross-section under heavy noise (0: off)
   /// The points in the caller's own order when it renumbered them (nullptr: index order);
   /// the geodesic sampling scans them in this order.
   const std::vector<pcl::index_t>* scan_order = nullptr;
