@@ -92,6 +92,17 @@ waist (const std::vector<double>& radii, std::size_t last, std::size_t from, std
   return static_cast<double> (narrowest) + 0.5;
 }
 
+// The end of a tip's cap: the first ring whose next two rings are at most 10 % wider.
+std::size_t
+capEnd (const std::vector<double>& radii)
+{
+  std::size_t cap = 1;
+  while (cap + 2 < radii.size () &&
+         !(radii[cap + 1] <= 1.1 * radii[cap] && radii[cap + 2] <= 1.1 * radii[cap]))
+    ++cap;
+  return cap;
+}
+
 // Percentile q of values (reordered).
 double
 percentile (std::vector<double>& values, double q)
@@ -214,9 +225,12 @@ refineLimbBoundaries (const pcl::PointCloud<pcl::PointXYZ>& points,
 
     // Over the limb's far 70 % (the tip's cap left out) only a tube keeps its point count
     // per ring (noise and a bulge let it vary by up to 2x), and a tube is longer than wide:
-    // at least 3 times its rings' median radius (mean distance of a ring's points from their
-    // centroid). The radius tells the boundary better than the point count, which the noise
-    // makes vary by 20 %: on the 1 % star the arms' rings keep their radius to within 5 %.
+    // up to where it widens, at least 4 times its rings' median radius (mean distance of a
+    // ring's points from their centroid; a head's rings, from its top into the torso, are
+    // 3.2 radii long). The radius tells the boundary better than the point count, which the
+    // noise makes vary by 20 %: on the 1 % star the arms' rings keep their radius to within
+    // 5 %. It is taken past the tip's cap (where the radius stops growing) and over at least
+    // 4 rings: a short piece of an arm takes its radius from the rest of the arm.
     const auto first = static_cast<std::size_t> (0.3 * length / ring);
     const auto last = static_cast<std::size_t> (length / ring);
     if (last < first + 3)
@@ -224,15 +238,19 @@ refineLimbBoundaries (const pcl::PointCloud<pcl::PointXYZ>& points,
     std::vector<double> own (smooth.begin () + first, smooth.begin () + last);
     const bool steady = percentile (own, 0.8) <= 2.0 * percentile (own, 0.2);
     const std::vector<double> radii = ringRadii (points, search, ring, rings);
-    std::vector<double> own_radii (radii.begin () + first, radii.begin () + last);
+    const std::size_t first_radius = std::max (first, capEnd (radii));
+    const std::size_t last_radius = std::min (rings, std::max (last, first_radius + 4));
+    std::vector<double> own_radii (radii.begin () + first_radius, radii.begin () + last_radius);
     const double radius = percentile (own_radii, 0.5);
     // The boundary is searched from half the limb's length (or a window before its end) to
     // a window beyond it; the last ring is partial.
     const auto from = static_cast<std::size_t> (std::max (0.5 * length, length - window) / ring);
     const auto to = static_cast<std::size_t> (both.max_distance / ring) - 1;
+    const double widens_at =
+        steady ? widening (radii, from, to, (1.0 + tolerance) * radius) * ring : 0.0;
     double limit = 0.0;
-    if (steady && length >= 3.0 * radius)
-      limit = widening (radii, from, to, (1.0 + tolerance) * radius) * ring;
+    if (widens_at >= 4.0 * radius)
+      limit = widens_at;
     else if (size[a] < size[b]) // sizes before any move
       limit = waist (radii, last, from, to, tolerance) * ring;
     if (!(limit > 0.0))

@@ -344,25 +344,27 @@ meanErrorOverSeeds (const std::vector<sdau_test::Part>& parts, std::size_t expec
 // Heavy noise (1 %, sigma about one spacing) makes maxima of the geodesic field and splits the
 // hull of the projection into several markers per tip: before the noise floor of the tips and
 // the noise caps the star came out in 6 to 8 parts on these four clouds (1-RI 0.111 on
-// average; now 0.085), its body in halves and its arms cut at duplicate markers.
+// average; 0.085 after them), its body in halves and its arms cut at duplicate markers. On
+// seed 4 an arm's root and the body shared a part as large as the arm's own until a short
+// piece of a limb took its radius from the rest of the limb (now 0.034 on average).
 TEST (SDAUSegmentation, HeavyNoiseStarHasFivePartsOnEveryCloud)
 {
   const double mean = meanErrorOverSeeds (
       sdau_test::starParts (), 5, 4, 0.01,
       [] (int seed, const Result& r, const sdau_test::LabelledCloud& shape) {
         EXPECT_EQ (bigParts (r.labels), 5u) << seed;
-        // Seed 4: one arm's root and the body share a part as large as the arm's own.
-        EXPECT_GE (partsFound (r.labels, shape.labels), 4) << seed;
+        EXPECT_EQ (partsFound (r.labels, shape.labels), 5) << seed;
       });
-  EXPECT_LT (mean, 0.1);
+  EXPECT_LT (mean, 0.05);
 }
 
 TEST (SDAUSegmentation, HeavyNoiseTableHasFivePartsOnEveryCloud)
 {
   // Before limbs were kept from merging into their body: seeds 3 to 5 gave 4 parts (a leg
-  // merged into the top; seeds 1 to 8 mean 1-RI 0.069, now 0.034). Seed 1 0.068: one leg
-  // stops short, 270 of its 478 points go to the top.
-  EXPECT_LT (meanErrorOverSeeds (sdau_test::tableParts (), 5, 4, 0.01), 0.06);
+  // merged into the top; seeds 1 to 8 mean 1-RI 0.069, after it 0.034, now 0.020). Seed 1
+  // gave 0.065 until the limb window grew from 30 to 40 spacings: one leg stopped short,
+  // 270 of its 478 points went to the top.
+  EXPECT_LT (meanErrorOverSeeds (sdau_test::tableParts (), 5, 4, 0.01), 0.03);
 }
 
 TEST (SDAUSegmentation, HeavyNoiseHumanoidLegsStayApart)

@@ -745,3 +745,21 @@ TEST (SDAUSteps, LimbBoundariesOfLegsThatTouch)
         EXPECT_GT (double (found[leg]), 1.04 * double (truth[leg]));
   }
 }
+
+TEST (SDAUSteps, LimbBoundariesGrowAShortPieceOfAnArm)
+{
+  // One arm of the 1 % star with only its tip (x > 1.05) as its part, the rest of it in the
+  // ball's: the piece is 7 rings long, shorter than 3 of its radii, and its rings' radius
+  // over its own length mixes in its cap; the arm's rings beyond the piece give the radius,
+  // and the boundary moves to where the arm meets the ball.
+  const auto shape = sdau_test::sampleUnion (sdau_test::starParts (), 8000, 2, 0.01);
+  const Graph g = graphOf (shape);
+  std::vector<int> labels = shape.labels;
+  for (std::size_t i = 0; i < labels.size (); ++i)
+    if (labels[i] == 1 && (*shape.cloud)[i].x < 1.05f)
+      labels[i] = 0;
+  const double truth = double (partSizes (shape.labels, 5)[1]);
+  ASSERT_LT (double (partSizes (labels, 5)[1]), 0.4 * truth);
+  refineLimbBoundaries (*shape.cloud, g.graph, g.spacing, 40.0, 0.15, labels);
+  EXPECT_NEAR (double (partSizes (labels, 5)[1]), truth, 0.1 * truth);
+}

@@ -38,7 +38,8 @@ struct LimbBoundaryStats
   * A limb is a part sharing at least 90 % of its boundary arcs with one neighbour, its body
   * (arcs between two elongated parts do not count: noise lets two legs touch at the crotch).
   * A tube's rings' point counts vary by at most 2x (no cone, no ball seen from its pole) and
-  * it is at least 3 ring radii long. A move may give at most half of the part to the body,
+  * it is, up to where it widens, at least 4 ring radii long (its radius is taken past the
+  * tip's cap, over 4 rings at least). A move may give at most half of the part to the body,
   * and no extremity lying far beyond the new boundary (that is another limb fused to this
   * one). Both parts are kept connected.
   * O(sum over limbs of (limb + window area) log n): two Dijkstra searches per limb.
