@@ -60,6 +60,33 @@ isSet (const std::vector<char>& flags, int label)
   return label >= 0 && static_cast<std::size_t> (label) < flags.size () && flags[label] != 0;
 }
 
+// The body of a part from the arcs it shares with each neighbour: the neighbour sharing the
+// most, if that is at least 90 % of them; -1 otherwise. For an elongated part (elongated
+// given), the body is preferably not elongated, and the arcs to its other elongated
+// neighbours do not count: another limb, touching this one through the noise.
+int
+bodyOf (const std::map<int, std::size_t>& shared, const std::vector<char>* elongated)
+{
+  int body = -1;
+  std::size_t most = 0;
+  for (const bool stout_only : {true, false})
+  {
+    for (const auto& [l, arcs] : shared)
+      if ((!stout_only || !elongated || !isSet (*elongated, l)) && arcs > most)
+      {
+        most = arcs;
+        body = l;
+      }
+    if (body >= 0)
+      break;
+  }
+  std::size_t total = 0;
+  for (const auto& [l, arcs] : shared)
+    if (l == body || !elongated || !isSet (*elongated, l))
+      total += arcs;
+  return static_cast<double> (most) >= 0.9 * static_cast<double> (total) ? body : -1;
+}
+
 // The first of two rings in [from, to) whose radius exceeds wide (0: none).
 double
 widening (const std::vector<double>& radii, std::size_t from, std::size_t to, double wide)
@@ -157,28 +184,8 @@ refineLimbBoundaries (const pcl::PointCloud<pcl::PointXYZ>& points,
   std::vector<pcl::index_t> sources;
   for (int a = 0; a < parts; ++a)
   {
-    // The body: the neighbour sharing the most arcs, one that is not elongated if there is
-    // one; arcs to the other elongated neighbours of an elongated part do not count (another
-    // limb, touching this one through the noise).
-    const bool limb_like = elongated && isSet (*elongated, a);
-    int b = -1;
-    std::size_t most = 0;
-    for (const bool stout_only : {true, false})
-    {
-      for (const auto& [l, arcs] : shared[a])
-        if ((!stout_only || !limb_like || !isSet (*elongated, l)) && arcs > most)
-        {
-          most = arcs;
-          b = l;
-        }
-      if (b >= 0)
-        break;
-    }
-    std::size_t total = 0;
-    for (const auto& [l, arcs] : shared[a])
-      if (l == b || !limb_like || !isSet (*elongated, l))
-        total += arcs;
-    if (b < 0 || static_cast<double> (most) < 0.9 * static_cast<double> (total))
+    const int b = bodyOf (shared[a], elongated && isSet (*elongated, a) ? elongated : nullptr);
+    if (b < 0)
       continue;
     // A move of an earlier limb changes this part only when this part was its body.
     sources.clear ();
