@@ -62,29 +62,31 @@ isSet (const std::vector<char>& flags, int label)
 
 // The body of a part from the arcs it shares with each neighbour: the neighbour sharing the
 // most, if that is at least 90 % of them; -1 otherwise. For an elongated part (elongated
-// given), the body is preferably not elongated, and the arcs to its other elongated
-// neighbours do not count: another limb, touching this one through the noise.
+// given) with neighbours that are not elongated, the body is one of those, and the arcs to
+// its elongated neighbours do not count: other limbs, touching this one through the noise.
 int
 bodyOf (const std::map<int, std::size_t>& shared, const std::vector<char>* elongated)
 {
-  int body = -1;
-  std::size_t most = 0;
   for (const bool stout_only : {true, false})
   {
+    if (stout_only && !elongated)
+      continue;
+    int body = -1;
+    std::size_t most = 0, total = 0;
     for (const auto& [l, arcs] : shared)
-      if ((!stout_only || !elongated || !isSet (*elongated, l)) && arcs > most)
+      if (!stout_only || !isSet (*elongated, l))
       {
-        most = arcs;
-        body = l;
+        total += arcs;
+        if (arcs > most)
+        {
+          most = arcs;
+          body = l;
+        }
       }
     if (body >= 0)
-      break;
+      return static_cast<double> (most) >= 0.9 * static_cast<double> (total) ? body : -1;
   }
-  std::size_t total = 0;
-  for (const auto& [l, arcs] : shared)
-    if (l == body || !elongated || !isSet (*elongated, l))
-      total += arcs;
-  return static_cast<double> (most) >= 0.9 * static_cast<double> (total) ? body : -1;
+  return -1;
 }
 
 // The first of two rings in [from, to) whose radius exceeds wide (0: none).
@@ -213,7 +215,7 @@ refineLimbBoundaries (const pcl::PointCloud<pcl::PointXYZ>& points,
         length = search.distance (v);
         tip = v;
       }
-    if (tip < 0 || length < 4.0 * ring)
+    if (tip < 0 || length < ring)
       continue;
 
     // Points per ring of geodesic distance from the tip, through the limb and its body.
@@ -238,16 +240,18 @@ refineLimbBoundaries (const pcl::PointCloud<pcl::PointXYZ>& points,
     // noise makes vary by 20 %: on the 1 % star the arms' rings keep their radius to within
     // 5 %. It is taken past the tip's cap (where the radius stops growing) and over at least
     // 4 rings: a short piece of an arm takes its radius from the rest of the arm.
-    const auto first = static_cast<std::size_t> (0.3 * length / ring);
-    const auto last = static_cast<std::size_t> (length / ring);
-    if (last < first + 3)
-      continue;
-    std::vector<double> own (smooth.begin () + first, smooth.begin () + last);
-    const bool steady = percentile (own, 0.8) <= 2.0 * percentile (own, 0.2);
+    // A short piece (the tip of an arm whose rest went to the body) is judged on 4 rings
+    // past its cap at least, beyond its end if need be.
     const std::vector<double> radii = ringRadii (points, search, ring, rings);
-    const std::size_t first_radius = std::max (first, capEnd (radii));
-    const std::size_t last_radius = std::min (rings, std::max (last, first_radius + 4));
-    std::vector<double> own_radii (radii.begin () + first_radius, radii.begin () + last_radius);
+    const auto last = static_cast<std::size_t> (length / ring);
+    const std::size_t first = std::max (static_cast<std::size_t> (0.3 * length / ring),
+                                        capEnd (radii));
+    const std::size_t last_ring = std::min (rings - 1, std::max (last, first + 4));
+    if (last_ring < first + 3)
+      continue;
+    std::vector<double> own (smooth.begin () + first, smooth.begin () + last_ring);
+    const bool steady = percentile (own, 0.8) <= 2.0 * percentile (own, 0.2);
+    std::vector<double> own_radii (radii.begin () + first, radii.begin () + last_ring);
     const double radius = percentile (own_radii, 0.5);
     // The boundary is searched from half the limb's length (or a window before its end) to
     // a window beyond it; the last ring is partial.

@@ -387,8 +387,9 @@ runPipeline (const pcl::PointCloud<pcl::PointXYZ>& points,
   // Limbs that merging made (pieces of one limb) get their boundaries too.
   if (par.limb_window_factor > 0.0 && heavy_noise)
   {
+    const std::vector<char> elongated = elongatedRegions (points, res.labels, 2.0);
     refineLimbBoundaries (points, res.graph, s, par.limb_window_factor, 0.15, res.labels,
-                          nullptr, nullptr, &tips);
+                          nullptr, &elongated, &tips);
     mergeSmallRegions (res.graph, min_size, res.labels);
   }
   res.timings.merging = clock.lap ();

@@ -135,13 +135,13 @@ TEST (SDAUSegmentation, HeavyNoiseTableAndStarKeepTheirParts)
   expectParts (sdau_test::sampleUnion (sdau_test::starParts (), 8000, 2, 0.01), 5, "star");
 }
 
-// Known failure at 1 %: the humanoid has its 6 parts, every true part the majority of its
-// own, but 1-RI 0.060 (0.075 before the head was cut at its neck and the legs that touch
-// at the crotch were taken for limbs): the left leg's boundary lands 1 to 2 rings low on
-// its outer side (153 of its points stay with the torso; the crease is slanted, the rings
-// are not), the head takes 62 torso points. On seeds 1 to 8, 7 give 6 parts, 3 of them
-// 1-RI < 0.05 (HeavyNoiseHumanoidHasSixPartsOnMostClouds).
-TEST (SDAUSegmentation, DISABLED_HeavyNoiseHumanoidKeepsItsParts)
+// 1 %: 1-RI 0.0497, just under the bar (0.075 before the head was cut at its neck and legs
+// that touch at the crotch were taken for limbs, 0.060 before the second pass of the limb
+// boundaries knew the elongated parts): the left leg's boundary still lands about a ring
+// low on its outer side (66 of its points stay with the torso; the crease is slanted, the
+// rings are not), the head takes 62 torso points. Seeds 1 to 8:
+// HeavyNoiseHumanoidHasSixPartsOnMostClouds.
+TEST (SDAUSegmentation, HeavyNoiseHumanoidKeepsItsParts)
 {
   expectParts (sdau_test::sampleUnion (sdau_test::humanoidParts (), 8000, 2, 0.01), 6,
                "humanoid");
@@ -398,20 +398,25 @@ TEST (SDAUSegmentation, HeavyNoiseHumanoidFindsEveryLimb)
 
 TEST (SDAUSegmentation, HeavyNoiseHumanoidHasSixPartsOnMostClouds)
 {
-  // Seeds 1 to 8 at 1 %: 6 parts on 4 of 8, mean 1-RI 0.148 before the limb boundaries
-  // took legs touching each other for limbs, gave back torso the legs had taken and cut a
-  // head at its neck; now 7 of 8 and 0.082 (a leg still merges into the torso on seed 7).
-  int six = 0;
+  // Seeds 1 to 8 at 1 %: 6 parts on 4 of 8, none under 0.05, mean 1-RI 0.148 before the
+  // limb boundaries took legs touching each other for limbs, gave back torso the legs had
+  // taken, cut a head at its neck and grew short pieces of arms; now 6 parts on 7 of 8, 5 of
+  // them under 0.05, mean 0.062 (seed 6 0.105: the legs stop short; seed 7: the head grows
+  // into the upper torso and they merge).
+  int six = 0, good = 0;
   double sum = 0.0;
   for (int seed = 1; seed <= 8; ++seed)
   {
     const auto shape = sdau_test::sampleUnion (sdau_test::humanoidParts (), 8000, seed, 0.01);
     const Result r = segment (shape.cloud);
+    const double error = sdau_test::randIndexError (r.labels, shape.labels);
     six += r.parts == 6;
-    sum += sdau_test::randIndexError (r.labels, shape.labels);
+    good += r.parts == 6 && error < 0.05;
+    sum += error;
   }
   EXPECT_GE (six, 7);
-  EXPECT_LT (sum / 8.0, 0.1);
+  EXPECT_GE (good, 5);
+  EXPECT_LT (sum / 8.0, 0.07);
 }
 
 TEST (SDAUSegmentation, OnePercentNoiseSamplesKeepTheirPartCounts)

@@ -749,9 +749,11 @@ TEST (SDAUSteps, LimbBoundariesOfLegsThatTouch)
 TEST (SDAUSteps, LimbBoundariesGrowAShortPieceOfAnArm)
 {
   // One arm of the 1 % star with only its tip (x > 1.05) as its part, the rest of it in the
-  // ball's: the piece is 7 rings long, shorter than 3 of its radii, and its rings' radius
-  // over its own length mixes in its cap; the arm's rings beyond the piece give the radius,
-  // and the boundary moves to where the arm meets the ball.
+  // ball's: the piece is 8 rings long, shorter than 3 of its radii, and its rings' radius
+  // over its own length mixes in its cap; the radius past the cap and over the arm's rings
+  // beyond the piece gives the tube, and the boundary moves to where the arm meets the ball.
+  // (A piece of 6 rings stays: the arm meets the ball 23 rings from its tip, beyond the
+  // window of 40 spacings past the piece's end.)
   const auto shape = sdau_test::sampleUnion (sdau_test::starParts (), 8000, 2, 0.01);
   const Graph g = graphOf (shape);
   std::vector<int> labels = shape.labels;
