@@ -99,26 +99,32 @@ widening (const std::vector<double>& radii, std::size_t from, std::size_t to, do
   return 0.0;
 }
 
-// A ball on a neck: from the widest ring up to ring last + 2, the narrowest ring before the
-// rings grow (1 + tolerance) times wider than it; a waist when it is at least 15 % narrower
-// (the 1 % humanoid's head: 8.0 spacings at its equator, 6.8 at the neck against the
-// torso). Returns the middle of the waist ring, or 0.
+// A ball on a neck: the first ring from `from` on that is at least 15 % narrower than the
+// widest ring before it starts a waist (the 1 % humanoid's head: 8.0 spacings at its
+// equator, 6.8 at the neck against the torso); the cut is at the narrowest ring before the
+// rings grow (1 + tolerance) times wider than that widest one. With must_widen, they must
+// grow that wide within the walk (a body's rings do; an arm's, seen from the body, do not).
+// Returns the middle of the narrowest ring, or 0.
 double
-waist (const std::vector<double>& radii, std::size_t last, std::size_t from, std::size_t to,
-       double tolerance)
+waist (const std::vector<double>& radii, std::size_t from, std::size_t to, double tolerance,
+       bool must_widen)
 {
-  std::size_t widest = 1;
-  for (std::size_t i = 1; i <= last + 2 && i + 1 < to; ++i)
-    if (radii[i] > radii[widest])
-      widest = i;
-  std::size_t narrowest = 0;
-  for (std::size_t i = widest + 1; i + 1 < to && radii[i] <= (1.0 + tolerance) * radii[widest];
-       ++i)
-    if (narrowest == 0 || radii[i] < radii[narrowest])
-      narrowest = i;
-  if (narrowest < from || narrowest == 0 || !(radii[narrowest] < 0.85 * radii[widest]))
-    return 0.0;
-  return static_cast<double> (narrowest) + 0.5;
+  double widest = 0.0;
+  for (std::size_t i = 1; i + 1 < to; ++i)
+  {
+    if (i >= from && radii[i] < 0.85 * widest)
+    {
+      std::size_t narrowest = i, j = i;
+      for (; j + 1 < to && radii[j] <= (1.0 + tolerance) * widest; ++j)
+        if (radii[j] < radii[narrowest])
+          narrowest = j;
+      if (must_widen && j + 1 >= to)
+        return 0.0;
+      return static_cast<double> (narrowest) + 0.5;
+    }
+    widest = std::max (widest, radii[i]);
+  }
+  return 0.0;
 }
 
 // The end of a tip's cap: the first ring whose next two rings are at most 10 % wider.
@@ -259,20 +265,30 @@ refineLimbBoundaries (const pcl::PointCloud<pcl::PointXYZ>& points,
     const auto to = static_cast<std::size_t> (both.max_distance / ring) - 1;
     const double widens_at =
         steady ? widening (radii, from, to, (1.0 + tolerance) * radius) * ring : 0.0;
+    // Not a tube: a ball on a neck. One smaller than its body is cut at its waist; one that
+    // grew into its body (a head that took the upper torso, larger than the torso's rest)
+    // only when the rings widen beyond its widest after the waist, and it may then give
+    // the body more than half of itself. Sizes are those before any move.
     double limit = 0.0;
+    bool grown_ball = false;
     if (widens_at >= 4.0 * radius)
       limit = widens_at;
-    else if (size[a] < size[b]) // sizes before any move
-      limit = waist (radii, last, from, to, tolerance) * ring;
+    else if (size[a] < size[b])
+      limit = waist (radii, from, to, tolerance, false) * ring;
+    else
+    {
+      limit = waist (radii, from, to, tolerance, true) * ring;
+      grown_ball = true;
+    }
     if (!(limit > 0.0))
       continue;
 
     // A boundary moves; a limb is not split. A move is refused when it would give more than
-    // half of the part to the body, or give it another extremity that lies far (half the
-    // limb's length beyond the new boundary, or beyond the walk): that widening is another
-    // limb fused to this one (two legs in one part), not the body. Legs that took the bottom
-    // of the torso (seeds 1 and 3 of the 1 % humanoid: 373 and 507 torso points, a quarter
-    // and a third of the part) give it back.
+    // half of the part to the body (a grown ball excepted), or give it another extremity that
+    // lies far (half the limb's length beyond the new boundary, or beyond the walk): that
+    // widening is another limb fused to this one (two legs in one part), not the body. Legs
+    // that took the bottom of the torso (seeds 1 and 3 of the 1 % humanoid: 373 and 507
+    // torso points, a quarter and a third of the part) give it back.
     const std::vector<pcl::index_t> touched = search.settled ();
     std::size_t changed = 0, lost = 0, reached = 0;
     bool far = false;
@@ -294,7 +310,7 @@ refineLimbBoundaries (const pcl::PointCloud<pcl::PointXYZ>& points,
         gives_extremity = gives_extremity ||
                           (e >= 0 && static_cast<std::size_t> (e) < n && labels[e] == a &&
                            !(search.isSettled (e) && search.distance (e) < limit));
-    if (2 * lost > limb_size || (far && gives_extremity))
+    if ((2 * lost > limb_size && !grown_ball) || (far && gives_extremity))
       continue;
     if (body_of)
       (*body_of)[a] = b;

@@ -400,9 +400,9 @@ TEST (SDAUSegmentation, HeavyNoiseHumanoidHasSixPartsOnMostClouds)
 {
   // Seeds 1 to 8 at 1 %: 6 parts on 4 of 8, none under 0.05, mean 1-RI 0.148 before the
   // limb boundaries took legs touching each other for limbs, gave back torso the legs had
-  // taken, cut a head at its neck and grew short pieces of arms; now 6 parts on 7 of 8, 5 of
-  // them under 0.05, mean 0.062 (seed 6 0.105: the legs stop short; seed 7: the head grows
-  // into the upper torso and they merge).
+  // taken, cut a head at its neck (also one that grew into the upper torso) and grew short
+  // pieces of arms; now 6 parts on 8 of 8, 5 of them under 0.05, mean 0.055 (seed 6 0.105:
+  // the legs stop short).
   int six = 0, good = 0;
   double sum = 0.0;
   for (int seed = 1; seed <= 8; ++seed)
@@ -414,9 +414,9 @@ TEST (SDAUSegmentation, HeavyNoiseHumanoidHasSixPartsOnMostClouds)
     good += r.parts == 6 && error < 0.05;
     sum += error;
   }
-  EXPECT_GE (six, 7);
+  EXPECT_EQ (six, 8);
   EXPECT_GE (good, 5);
-  EXPECT_LT (sum / 8.0, 0.07);
+  EXPECT_LT (sum / 8.0, 0.06);
 }
 
 TEST (SDAUSegmentation, OnePercentNoiseSamplesKeepTheirPartCounts)

@@ -681,6 +681,31 @@ TEST (SDAUSteps, LimbBoundariesFindTheNeckOfABall)
   EXPECT_LT (sdau_test::randIndexError (labels, shape.labels), 0.05);
 }
 
+TEST (SDAUSteps, LimbBoundariesCutAHeadThatGrewIntoTheTorso)
+{
+  // The head's part took the torso's top (z > 0.75) and the legs' parts its bottom
+  // (z < 0.3), so the head's part is larger than the rest of the torso, its body. Walking
+  // from the head's top, the rings narrow at the neck and then widen on the torso beyond the
+  // head's equator: the head is cut at its neck and gives the torso back, more than half of
+  // the part.
+  const auto shape = torsoHeadLegs ();
+  const Graph g = graphOf (shape);
+  std::vector<int> labels = shape.labels;
+  for (std::size_t i = 0; i < labels.size (); ++i)
+  {
+    const Eigen::Vector3f p = (*shape.cloud)[i].getVector3fMap ();
+    if (labels[i] == 0 && p.z () > 0.75f)
+      labels[i] = 1;
+    else if (labels[i] == 0 && p.z () < 0.3f)
+      labels[i] = p.x () < 0.0f ? 2 : 3;
+  }
+  const auto before = partSizes (labels, 4);
+  ASSERT_GT (before[1], before[0]);
+  refineLimbBoundaries (*shape.cloud, g.graph, g.spacing, 40.0, 0.15, labels);
+  const double truth = double (partSizes (shape.labels, 4)[1]);
+  EXPECT_NEAR (double (partSizes (labels, 4)[1]), truth, 0.12 * truth);
+}
+
 TEST (SDAUSteps, LimbBoundariesGiveBackTheBodyButNoOtherLimb)
 {
   // A leg that took the lower half of the torso's right side (740 points, reaching half a

@@ -31,9 +31,10 @@ struct LimbBoundaryStats
   * from their centroid) stays at the limb's along a tube and grows where the rings spread
   * over the body. The new boundary is the first of two rings wider than (1 + tolerance)
   * times the limb's median ring radius, searched from half the limb's length to window
-  * spacings beyond its old end. A part that is no tube but smaller than its body (a ball on
-  * a neck) gets its boundary at the narrowest ring after its widest one, when that ring is
-  * at least 15 % narrower.
+  * spacings beyond its old end. A part that is no tube (a ball on a neck) gets its boundary
+  * at the narrowest ring after its widest one, when that ring is at least 15 % narrower; if
+  * the part is not smaller than its body (a head that grew into the upper torso), only when
+  * the rings then grow wider than its widest one within the walk.
   *
   * A limb is a part sharing at least 90 % of its boundary arcs with one neighbour, its body
   * (arcs between two elongated parts do not count: noise lets two legs touch at the crotch).
