@@ -12,48 +12,35 @@
 
 #include <pcl/segmentation/sdau_segmentation.h>
 
+#include <pcl/console/parse.h>
 #include <pcl/console/print.h>
 
+#include <algorithm>
 #include <cstdio>
-#include <cstdlib>
-#include <sstream>
-#include <string>
 #include <vector>
 
 int
 main (int argc, char** argv)
 {
-  std::vector<double> levels{0.001, 0.01};
-  int seeds = 8;
-  std::size_t points = 8000;
-  double limb_window = -1.0; // < 0: the default
-  for (int i = 1; i < argc; ++i)
+  if (pcl::console::find_switch (argc, argv, "-h") || pcl::console::find_switch (argc, argv, "--help"))
   {
-    const std::string a = argv[i];
-    if (a == "--noise" && i + 1 < argc)
-    {
-      levels.clear ();
-      std::stringstream list (argv[++i]);
-      std::string item;
-      while (std::getline (list, item, ','))
-        levels.push_back (std::strtod (item.c_str (), nullptr));
-    }
-    else if (a == "--seeds" && i + 1 < argc)
-      seeds = std::max (1, std::atoi (argv[++i]));
-    else if (a == "--points" && i + 1 < argc)
-      points = std::strtoul (argv[++i], nullptr, 10);
-    else if (a == "--limb_window" && i + 1 < argc)
-      limb_window = std::strtod (argv[++i], nullptr);
-    else
-    {
-      std::printf ("usage: %s [--noise F,F,...] [--seeds N] [--points N] [--limb_window F]\n"
-                   "  noise: Gaussian sigma as a fraction of the bounding-box diagonal\n"
-                   "  (default 0.001,0.01); seeds 1..N (default 8); points per cloud (default\n"
-                   "  8000); limb_window: setLimbWindowFactor (default: the class default)\n",
-                   argv[0]);
-      return a == "-h" || a == "--help" ? 0 : 1;
-    }
+    std::printf ("usage: %s [--noise F,F,...] [--seeds N] [--points N] [--limb_window F]\n"
+                 "  noise: Gaussian sigma as a fraction of the bounding-box diagonal\n"
+                 "  (default 0.001,0.01); seeds 1..N (default 8); points per cloud (default\n"
+                 "  8000); limb_window: setLimbWindowFactor (default: the class default)\n",
+                 argv[0]);
+    return 0;
   }
+  std::vector<double> levels{0.001, 0.01};
+  if (pcl::console::parse_x_arguments (argc, argv, "--noise", levels) < 0)
+    levels = {0.001, 0.01};
+  int seeds = 8;
+  unsigned int points = 8000;
+  double limb_window = -1.0; // < 0: the default
+  pcl::console::parse_argument (argc, argv, "--seeds", seeds);
+  pcl::console::parse_argument (argc, argv, "--points", points);
+  pcl::console::parse_argument (argc, argv, "--limb_window", limb_window);
+  seeds = std::max (1, seeds);
   pcl::console::setVerbosityLevel (pcl::console::L_ERROR);
   struct Shape
   {
@@ -64,7 +51,7 @@ main (int argc, char** argv)
   const std::vector<Shape> shapes{{"table", sdau_test::tableParts (), 5},
                                   {"star", sdau_test::starParts (), 5},
                                   {"humanoid", sdau_test::humanoidParts (), 6}};
-  std::printf ("SDAUSegmentation, default parameters, %zu points, seeds 1..%d; per cloud "
+  std::printf ("SDAUSegmentation, default parameters, %u points, seeds 1..%d; per cloud "
                "parts/1-RI\n",
                points, seeds);
   for (const double noise : levels)

@@ -244,10 +244,9 @@ refineLimbBoundaries (const pcl::PointCloud<pcl::PointXYZ>& points,
     // ring's points from their centroid; a head's rings, from its top into the torso, are
     // 3.2 radii long). The radius tells the boundary better than the point count, which the
     // noise makes vary by 20 %: on the 1 % star the arms' rings keep their radius to within
-    // 5 %. It is taken past the tip's cap (where the radius stops growing) and over at least
-    // 4 rings: a short piece of an arm takes its radius from the rest of the arm.
-    // A short piece (the tip of an arm whose rest went to the body) is judged on 4 rings
-    // past its cap at least, beyond its end if need be.
+    // 5 %. Both are taken past the tip's cap (where the radius stops growing) and over at
+    // least 4 rings: a short piece (the tip of an arm whose rest went to the body) is judged
+    // on the rest of the arm beyond its end.
     const std::vector<double> radii = ringRadii (points, search, ring, rings);
     const auto last = static_cast<std::size_t> (length / ring);
     const std::size_t first = std::max (static_cast<std::size_t> (0.3 * length / ring),
@@ -269,17 +268,9 @@ refineLimbBoundaries (const pcl::PointCloud<pcl::PointXYZ>& points,
     // grew into its body (a head that took the upper torso, larger than the torso's rest)
     // only when the rings widen beyond its widest after the waist, and it may then give
     // the body more than half of itself. Sizes are those before any move.
-    double limit = 0.0;
-    bool grown_ball = false;
-    if (widens_at >= 4.0 * radius)
-      limit = widens_at;
-    else if (size[a] < size[b])
-      limit = waist (radii, from, to, tolerance, false) * ring;
-    else
-    {
-      limit = waist (radii, from, to, tolerance, true) * ring;
-      grown_ball = true;
-    }
+    const bool tube = widens_at >= 4.0 * radius;
+    const bool grown_ball = !tube && size[a] >= size[b];
+    const double limit = tube ? widens_at : waist (radii, from, to, tolerance, grown_ball) * ring;
     if (!(limit > 0.0))
       continue;
 
