@@ -16,7 +16,7 @@ namespace sdau
 void
 orientNormalsOutward (const pcl::PointCloud<pcl::PointXYZ>& points,
                       const pcl::decomp::CsrGraph& graph, pcl::PointCloud<pcl::Normal>& normals,
-                      unsigned int threads)
+                      unsigned int threads, bool neighbour_vote)
 {
   const std::size_t n = points.size ();
   if (normals.size () != n || graph.numNodes () != n)
@@ -87,7 +87,18 @@ orientNormalsOutward (const pcl::PointCloud<pcl::PointXYZ>& points,
         continue;
       done[u] = 1;
       Eigen::Map<Eigen::Vector3f> nu = normals[u].getNormalVector3fMap ();
-      if (parent >= 0 && transported (parent, u).dot (nu) < 0.0f)
+      // With the vote, one wrong arc no longer flips all the tree reaches through it (a leg
+      // of the 0.1 % table and the corner of the top above it: 629 wrong normals, 0 with it).
+      int vote = 0;
+      for (pcl::index_t a = graph.begin (u); neighbour_vote && a < graph.end (u); ++a)
+      {
+        const pcl::index_t v = graph.target (a);
+        if (done[v] && v != u)
+          vote += transported (v, u).dot (nu) < 0.0f ? -1 : 1;
+      }
+      if (vote == 0 && parent >= 0) // no vote, or a tie: the parent decides
+        vote = transported (parent, u).dot (nu) < 0.0f ? -1 : 1;
+      if (vote < 0)
         nu = -nu;
       for (pcl::index_t a = graph.begin (u); a < graph.end (u); ++a)
       {

@@ -197,7 +197,7 @@ runPipeline (const pcl::PointCloud<pcl::PointXYZ>& points,
     }
   }
   if (par.orient_normals || !input_normals)
-    orientNormalsOutward (points, res.graph, res.normals, threads);
+    orientNormalsOutward (points, res.graph, res.normals, threads, !heavy_noise);
   res.timings.normals = clock.lap ();
 
   // 3-4. Curvature and normal variation.

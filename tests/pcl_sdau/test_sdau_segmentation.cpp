@@ -67,6 +67,40 @@ confusion (const std::vector<int>& found, const std::vector<int>& truth)
   return text;
 }
 
+// The same parts: every true part overlaps one found part, its own, with an intersection over
+// union of at least 0.8. The Rand Index alone let a table keep a leg whose upper half went to
+// the top (IoU 0.48, 1-RI 0.044: the top holds 83 % of the points).
+void
+expectSameParts (const std::vector<int>& found, const std::vector<int>& truth, const char* name)
+{
+  std::map<int, std::map<int, std::size_t>> overlap;
+  std::map<int, std::size_t> found_size, true_size;
+  for (std::size_t i = 0; i < found.size () && i < truth.size (); ++i)
+  {
+    ++overlap[truth[i]][found[i]];
+    ++found_size[found[i]];
+    ++true_size[truth[i]];
+  }
+  std::map<int, int> owner; // found part -> the true part it matched
+  for (const auto& [t, row] : overlap)
+  {
+    int best = -1;
+    double iou = 0.0;
+    for (const auto& [f, common] : row)
+    {
+      const double u = static_cast<double> (true_size[t] + found_size[f] - common);
+      if (static_cast<double> (common) / u > iou)
+      {
+        iou = static_cast<double> (common) / u;
+        best = f;
+      }
+    }
+    EXPECT_GE (iou, 0.8) << name << ": true part " << t;
+    EXPECT_TRUE (owner.emplace (best, t).second)
+        << name << ": true parts " << owner[best] << " and " << t << " in one part";
+  }
+}
+
 void
 expectParts (const sdau_test::LabelledCloud& shape, std::size_t expected, const char* name)
 {
@@ -76,6 +110,7 @@ expectParts (const sdau_test::LabelledCloud& shape, std::size_t expected, const 
   EXPECT_EQ (r.parts, expected) << name << table;
   EXPECT_EQ (bigParts (r.labels), expected) << name;
   EXPECT_LT (sdau_test::randIndexError (r.labels, shape.labels), 0.05) << name << table;
+  expectSameParts (r.labels, shape.labels, name);
 }
 } // namespace
 

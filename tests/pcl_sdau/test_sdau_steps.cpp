@@ -147,9 +147,13 @@ TEST (SDAUSteps, ClusteringDropsSmallClusters)
   EXPECT_TRUE (findHullPoints (cloud, {0, 1, 2, 3, 4}, 0.1f).empty ()); // collinear
 }
 
-TEST (SDAUSteps, NormalsPointOutward)
+namespace
 {
-  const auto shape = sdau_test::sampleUnion (sdau_test::humanoidParts (), 4000);
+// Normals of a humanoid cloud pointing inward (towards the axis of the part a point was
+// sampled from) after estimation over 12 neighbours and orientNormalsOutward.
+std::size_t
+inwardNormals (const sdau_test::LabelledCloud& shape, bool neighbour_vote)
+{
   const Knn k = knn (shape.cloud, 12);
   const auto graph = buildKnnGraph (k.nn, k.d2, 0.0);
   pcl::PointCloud<pcl::Normal> normals (shape.cloud->size (), 1);
@@ -157,20 +161,27 @@ TEST (SDAUSteps, NormalsPointOutward)
   for (std::size_t i = 0; i < shape.cloud->size (); ++i)
     ne.computePointNormal (*shape.cloud, k.nn[i], normals[i].normal_x, normals[i].normal_y,
                            normals[i].normal_z, normals[i].curvature);
-  orientNormalsOutward (*shape.cloud, graph, normals);
-  // Outward for the part a point was sampled from: away from that part's axis.
+  orientNormalsOutward (*shape.cloud, graph, normals, 1, neighbour_vote);
   const auto parts = sdau_test::humanoidParts ();
-  std::size_t outward = 0;
+  std::size_t inward = 0;
   for (std::size_t i = 0; i < shape.cloud->size (); ++i)
   {
     const auto& part = parts[shape.labels[i]];
     const Eigen::Vector3d p = (*shape.cloud)[i].getVector3fMap ().cast<double> ();
     const Eigen::Vector3d ab = part.b - part.a;
     const double t = std::clamp ((p - part.a).dot (ab) / std::max (1e-12, ab.squaredNorm ()), 0.0, 1.0);
-    if ((p - (part.a + t * ab)).dot (normals[i].getNormalVector3fMap ().cast<double> ()) > 0.0)
-      ++outward;
+    if ((p - (part.a + t * ab)).dot (normals[i].getNormalVector3fMap ().cast<double> ()) <= 0.0)
+      ++inward;
   }
-  EXPECT_GT (outward, shape.cloud->size () * 97 / 100);
+  return inward;
+}
+} // namespace
+
+TEST (SDAUSteps, NormalsPointOutward)
+{
+  const auto shape = sdau_test::sampleUnion (sdau_test::humanoidParts (), 4000);
+  EXPECT_LT (inwardNormals (shape, false), shape.cloud->size () * 3 / 100);
+  EXPECT_LT (inwardNormals (shape, true), shape.cloud->size () * 3 / 100);
 }
 
 TEST (SDAUSteps, GeodesicExtremitiesOfAStarAreItsArmTips)
