@@ -184,6 +184,21 @@ TEST (SDAUSteps, NormalsPointOutward)
   EXPECT_LT (inwardNormals (shape, true), shape.cloud->size () * 3 / 100);
 }
 
+TEST (SDAUSteps, RepairedOrientationKeepsTheHeadOutward)
+{
+  // With 0.1 % noise one wrong arc at the neck flips the whole head (about 800 normals) on
+  // some clouds when the tree alone decides (seeds 1, 3 and 4 here, checked); the repair
+  // (neighbours' vote, patches anchored on the convex hull) keeps every cloud outward.
+  std::size_t worst_tree = 0;
+  for (unsigned seed = 1; seed <= 4; ++seed)
+  {
+    const auto shape = sdau_test::sampleUnion (sdau_test::humanoidParts (), 8000, seed, 0.001);
+    EXPECT_LT (inwardNormals (shape, true), shape.cloud->size () / 100) << "seed " << seed;
+    worst_tree = std::max (worst_tree, inwardNormals (shape, false));
+  }
+  EXPECT_GT (worst_tree, 500u); // the failure the repair is for still happens without it
+}
+
 TEST (SDAUSteps, GeodesicExtremitiesOfAStarAreItsArmTips)
 {
   const auto shape = sdau_test::sampleUnion (sdau_test::starParts (), 4000);

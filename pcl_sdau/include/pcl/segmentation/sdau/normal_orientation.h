@@ -24,26 +24,33 @@ namespace sdau
   * centroid. Non-finite normals are replaced by the direction from the component centroid.
   * O(m log n).
   *
-  * With neighbour_vote, every node reached takes the sign of the majority of its already
-  * oriented neighbours' mirrored normals: on the generated samples with 0.1 % noise, 0 to 3
-  * normals point the wrong way (against the mesh's) instead of 2 to 629 (the table lost a
-  * leg's upper half to its top). The segmentation turns it off under heavy noise, where the
-  * neighbours vote as noisily as the normals (the 1 % table had 5 parts on 4 of 8 clouds
-  * instead of 8); the skeleton keeps it off (its contraction then pushed the 40k-point
-  * humanoid's neck branch out of the shape). Neither rule keeps a whole limb from flipping:
-  * over 12 neighbours (no distance bound) with 0.1 % noise each flipped a limb of the
-  * humanoid (about 800 points) on 1 or 2 of 4 clouds, not the same ones.
+  * With repair, two more steps make it robust to a wrong arc, which flips everything the
+  * tree reaches through it (a leg of the 0.1 % table with the corner of the top above it,
+  * the head of a humanoid at its neck). (1) A node takes the sign most of its oriented
+  * neighbours give it (the parent's on a tie). (2) The points are grouped in patches
+  * (joined through confident arcs that agree, |cos| >= 0.9, at most 3 arcs from the patch's
+  * first point); two patches agree or not by the sum of the mirrored cosines over the arcs
+  * between them, and a patch holding vertices of the cloud's convex hull (pcl::ConvexHull)
+  * is outward by their majority (there the outward normal points away from the centroid).
+  * The patches' signs follow a maximum spanning forest of that evidence (Kruskal, hull
+  * anchors first), and only components without hull vertices take the centroid vote.
+  * Normals against the mesh's on the generated samples: 0 to 3 per sample with 0.1 % noise
+  * (2 to 629 with the tree alone); on hand-built humanoids with 0.1 % noise the head is no
+  * longer flipped (about 800 normals, 3 of 6 clouds). O(m log m) more, and the hull.
+  * The segmentation turns it off under heavy noise: there the mirrored cosine of an arc is
+  * noise (an arc's rise is as large as its run), and half the normals point inward either
+  * way. The skeleton keeps it off (its contraction was tuned on the tree alone and lost the
+  * cup's handle loop with it).
   * \param[in] points the point positions
   * \param[in] graph neighbourhood graph over the points (e.g. buildKnnGraph)
   * \param[in,out] normals one normal per point
   * \param[in] threads threads for the arc weights (0 = automatic); same result
-  * \param[in] neighbour_vote a node the tree reaches takes the sign most of its oriented
-  *            neighbours give it (a tie keeps its own), not its parent's alone
+  * \param[in] repair take the neighbours' vote and repair flipped patches (see above)
   */
 void
 orientNormalsOutward (const pcl::PointCloud<pcl::PointXYZ>& points,
                       const pcl::decomp::CsrGraph& graph, pcl::PointCloud<pcl::Normal>& normals,
-                      unsigned int threads = 1, bool neighbour_vote = false);
+                      unsigned int threads = 1, bool repair = false);
 
 } // namespace sdau
 } // namespace pcl
