@@ -95,7 +95,7 @@ convexHullVertices (const pcl::PointCloud<pcl::PointXYZ>& points)
 void
 orientNormalsOutward (const pcl::PointCloud<pcl::PointXYZ>& points,
                       const pcl::decomp::CsrGraph& graph, pcl::PointCloud<pcl::Normal>& normals,
-                      unsigned int threads, bool repair)
+                      unsigned int threads, bool repair, double noise_thickness)
 {
   const std::size_t n = points.size ();
   if (normals.size () != n || graph.numNodes () != n)
@@ -126,9 +126,12 @@ orientNormalsOutward (const pcl::PointCloud<pcl::PointXYZ>& points,
   // and v tangent to the surface at u gives at v. Comparing it with n_v (instead of n_u)
   // decides creases, facing sheets across a gap and the two sides of thin plates correctly,
   // where n_u . n_v is near 0 or has the wrong sign.
+  const auto noise_rise = static_cast<float> (4.0 * noise_thickness);
   auto transported = [&] (pcl::index_t u, pcl::index_t v) {
     const Eigen::Vector3f nu = normals[u].getNormalVector3fMap ();
     Eigen::Vector3f d = points[v].getVector3fMap () - points[u].getVector3fMap ();
+    if (std::abs (nu.dot (d)) < noise_rise) // the arc rises by noise, not by the surface
+      return nu;
     const float len = d.norm ();
     if (!(len > 0.0f))
       return nu;

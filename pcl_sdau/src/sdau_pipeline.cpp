@@ -197,7 +197,7 @@ runPipeline (const pcl::PointCloud<pcl::PointXYZ>& points,
     }
   }
   if (par.orient_normals || !input_normals)
-    orientNormalsOutward (points, res.graph, res.normals, threads, !heavy_noise);
+    orientNormalsOutward (points, res.graph, res.normals, threads, true, res.noise_thickness);
   res.timings.normals = clock.lap ();
 
   // 3-4. Curvature and normal variation.

@@ -37,20 +37,28 @@ namespace sdau
   * Normals against the mesh's on the generated samples: 0 to 3 per sample with 0.1 % noise
   * (2 to 629 with the tree alone); on hand-built humanoids with 0.1 % noise the head is no
   * longer flipped (about 800 normals, 3 of 6 clouds). O(m log m) more, and the hull.
-  * The segmentation turns it off under heavy noise: there the mirrored cosine of an arc is
-  * noise (an arc's rise is as large as its run), and half the normals point inward either
-  * way. The skeleton keeps it off (its contraction was tuned on the tree alone and lost the
-  * cup's handle loop with it).
+  * Under heavy noise most arcs rise by noise as much as they run, and the mirrored normal is
+  * noise: with noise_thickness given, an arc that rises by less than 4 thicknesses compares
+  * n_u itself (the plain rule of Hoppe et al.). With 0.5 % and 1 % noise the mirrored rule
+  * left about half the normals of the test shapes inward (1 500 to 4 500 of 8 000, with or
+  * without repair); with the threshold and repair the star has 0 to 42 left, the humanoid 25
+  * to 924 (most clouds under 100), the table 800 to 1 100 at 0.5 % and about 3 400 at 1 %
+  * (its top is a plate 4 noise sigmas thick: its sides' layers overlap). The skeleton keeps
+  * the tree alone (its contraction was tuned on it and lost the cup's handle loop with the
+  * repair).
   * \param[in] points the point positions
   * \param[in] graph neighbourhood graph over the points (e.g. buildKnnGraph)
   * \param[in,out] normals one normal per point
   * \param[in] threads threads for the arc weights (0 = automatic); same result
   * \param[in] repair take the neighbours' vote and repair flipped patches (see above)
+  * \param[in] noise_thickness the noise layer's thickness (layerThickness; 0: clean). An arc
+  *            that rises along n_u by less than 4 thicknesses compares n_u itself with n_v
   */
 void
 orientNormalsOutward (const pcl::PointCloud<pcl::PointXYZ>& points,
                       const pcl::decomp::CsrGraph& graph, pcl::PointCloud<pcl::Normal>& normals,
-                      unsigned int threads = 1, bool repair = false);
+                      unsigned int threads = 1, bool repair = false,
+                      double noise_thickness = 0.0);
 
 } // namespace sdau
 } // namespace pcl
