@@ -149,20 +149,29 @@ TEST (SDAUSteps, ClusteringDropsSmallClusters)
 
 namespace
 {
-// Normals of a humanoid cloud pointing inward (towards the axis of the part a point was
-// sampled from) after estimation over 12 neighbours and orientNormalsOutward.
+// Normals of a cloud of capsules pointing inward (towards the axis of the part a point was
+// sampled from) after estimation over normal_k neighbours and orientNormalsOutward over a
+// 12-neighbour graph; with measure_noise the noise layer's thickness is passed.
 std::size_t
-inwardNormals (const sdau_test::LabelledCloud& shape, bool neighbour_vote)
+inwardNormals (const sdau_test::LabelledCloud& shape, bool repair,
+               const std::vector<sdau_test::Part>& parts = sdau_test::humanoidParts (),
+               int normal_k = 12, bool measure_noise = false)
 {
-  const Knn k = knn (shape.cloud, 12);
+  const Knn k = knn (shape.cloud, 12), wide = knn (shape.cloud, normal_k);
   const auto graph = buildKnnGraph (k.nn, k.d2, 0.0);
   pcl::PointCloud<pcl::Normal> normals (shape.cloud->size (), 1);
   pcl::NormalEstimation<pcl::PointXYZ, pcl::Normal> ne;
   for (std::size_t i = 0; i < shape.cloud->size (); ++i)
-    ne.computePointNormal (*shape.cloud, k.nn[i], normals[i].normal_x, normals[i].normal_y,
+    ne.computePointNormal (*shape.cloud, wide.nn[i], normals[i].normal_x, normals[i].normal_y,
                            normals[i].normal_z, normals[i].curvature);
-  orientNormalsOutward (*shape.cloud, graph, normals, 1, neighbour_vote);
-  const auto parts = sdau_test::humanoidParts ();
+  double thickness = 0.0;
+  if (measure_noise)
+  {
+    std::vector<float> variation, variance;
+    computeNormalVariation (*shape.cloud, k.nn, variation, variance, 1);
+    thickness = layerThickness (*shape.cloud, k.nn, variation, 1);
+  }
+  orientNormalsOutward (*shape.cloud, graph, normals, 1, repair, thickness);
   std::size_t inward = 0;
   for (std::size_t i = 0; i < shape.cloud->size (); ++i)
   {
@@ -197,6 +206,18 @@ TEST (SDAUSteps, RepairedOrientationKeepsTheHeadOutward)
     worst_tree = std::max (worst_tree, inwardNormals (shape, false));
   }
   EXPECT_GT (worst_tree, 500u); // the failure the repair is for still happens without it
+}
+
+TEST (SDAUSteps, HeavyNoiseNormalsPointOutward)
+{
+  // 1 % noise (sigma about one spacing), normals over 36 neighbours: an arc rises by noise as
+  // much as it runs, so the mirrored rule leaves about half the normals inward; comparing
+  // n_u itself on arcs that rise less than 4 noise thicknesses orients them.
+  const auto parts = sdau_test::starParts ();
+  const auto shape = sdau_test::sampleUnion (parts, 8000, 1, 0.01);
+  const std::size_t n = shape.cloud->size ();
+  EXPECT_LT (inwardNormals (shape, true, parts, 36, true), n / 50);
+  EXPECT_GT (inwardNormals (shape, true, parts, 36, false), n / 4);
 }
 
 TEST (SDAUSteps, GeodesicExtremitiesOfAStarAreItsArmTips)
