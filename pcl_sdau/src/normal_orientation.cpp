@@ -4,6 +4,8 @@
 #include <pcl/segmentation/sdau/normal_orientation.h>
 #include <pcl/segmentation/sdau/thread_count.h>
 
+#include <pcl/decomp/union_find.h>
+
 #include <pcl/common/centroid.h>
 #include <pcl/surface/convex_hull.h>
 
@@ -23,48 +25,6 @@ namespace sdau
 {
 namespace
 {
-// Union-find whose links carry the parity "flipped relative to the parent" (union by size).
-class ParityForest
-{
-public:
-  explicit ParityForest (std::size_t size) : up_ (size), size_ (size, 1), parity_ (size, 0)
-  {
-    for (std::size_t i = 0; i < size; ++i)
-      up_[i] = static_cast<pcl::index_t> (i);
-  }
-
-  // The root of p; flip tells whether p is flipped relative to it.
-  pcl::index_t
-  find (pcl::index_t p, bool& flip) const
-  {
-    flip = false;
-    for (; up_[p] != p; p = up_[p])
-      flip = flip != (parity_[p] != 0);
-    return p;
-  }
-
-  // Joins the trees of p and q so that p and q differ in flip by `differ` (nothing when they
-  // are joined already). The root keep_root stays a root.
-  void
-  join (pcl::index_t p, pcl::index_t q, bool differ, pcl::index_t keep_root)
-  {
-    bool fp, fq;
-    pcl::index_t rp = find (p, fp), rq = find (q, fq);
-    if (rp == rq)
-      return;
-    if (rq == keep_root || (rp != keep_root && size_[rq] > size_[rp]))
-      std::swap (rp, rq);
-    up_[rq] = rp;
-    size_[rp] += size_[rq];
-    parity_[rq] = (fp != fq) != differ;
-  }
-
-private:
-  std::vector<pcl::index_t> up_;
-  std::vector<std::size_t> size_;
-  std::vector<char> parity_;
-};
-
 // The vertices of the cloud's convex hull (none for fewer than 4 points or a flat cloud).
 pcl::Indices
 convexHullVertices (const pcl::PointCloud<pcl::PointXYZ>& points)
@@ -89,6 +49,130 @@ convexHullVertices (const pcl::PointCloud<pcl::PointXYZ>& points)
   pcl::PointIndices indices;
   hull.getHullPointIndices (indices);
   return indices.indices;
+}
+
+// Repair of flips the tree made (see the header): patches of points joined through confident
+// arcs that agree, signed by a maximum spanning forest of the evidence between them, anchored
+// on the convex hull. Returns, per component, whether the hull anchored it.
+template <typename Mirror>
+std::vector<char>
+repairFlippedPatches (const pcl::PointCloud<pcl::PointXYZ>& points,
+                      const pcl::decomp::CsrGraph& graph, const std::vector<float>& arc_cos,
+                      const Mirror& transported, const std::vector<pcl::index_t>& component,
+                      const std::vector<Eigen::Vector3d>& centroid,
+                      const std::vector<std::size_t>& size, pcl::PointCloud<pcl::Normal>& normals)
+{
+  const std::size_t n = points.size ();
+  // Patches: points joined through confident arcs that agree (|cos| >= 0.9), within 3 arcs of
+  // the patch's first point. A wrong arc of the tree flips whole patches.
+  constexpr int hops = 3;
+  std::vector<pcl::index_t> patch (n, -1);
+  std::vector<int> depth (n, 0);
+  pcl::index_t patches = 0;
+  std::vector<pcl::index_t> queue;
+  for (std::size_t seed = 0; seed < n; ++seed)
+  {
+    if (patch[seed] >= 0)
+      continue;
+    queue.assign (1, static_cast<pcl::index_t> (seed));
+    patch[seed] = patches;
+    for (std::size_t q = 0; q < queue.size (); ++q)
+    {
+      const pcl::index_t u = queue[q];
+      for (pcl::index_t a = graph.begin (u); depth[u] < hops && a < graph.end (u); ++a)
+      {
+        const pcl::index_t v = graph.target (a);
+        if (patch[v] >= 0 || arc_cos[a] < 0.9f ||
+            transported (u, v).dot (normals[v].getNormalVector3fMap ()) < 0.0f)
+          continue;
+        patch[v] = patches;
+        depth[v] = depth[u] + 1;
+        queue.push_back (v);
+      }
+    }
+    ++patches;
+  }
+
+  // Two patches agree by the sum over their arcs of the mirrored cosine (its sign says agree,
+  // its size how sure). On a vertex of the convex hull the outward normal points away from
+  // the centroid: a patch holding hull vertices links to a ground node by their majority,
+  // before any other link.
+  struct Link
+  {
+    double strength;
+    pcl::index_t p, q;
+    double evidence;
+  };
+  std::map<std::pair<pcl::index_t, pcl::index_t>, double> between;
+  for (std::size_t u = 0; u < n; ++u)
+    for (pcl::index_t a = graph.begin (u); a < graph.end (u); ++a)
+    {
+      const pcl::index_t v = graph.target (a);
+      if (patch[u] != patch[v])
+        between[std::minmax (patch[u], patch[v])] +=
+            transported (static_cast<pcl::index_t> (u), v).dot (normals[v].getNormalVector3fMap ());
+    }
+  std::vector<Link> links;
+  links.reserve (between.size ());
+  for (const auto& [pq, e] : between)
+    links.push_back ({std::abs (e), pq.first, pq.second, e});
+  const pcl::index_t ground = patches;
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero (); // of all points
+  for (std::size_t c = 0; c < centroid.size (); ++c)
+    centre += static_cast<double> (size[c]) * centroid[c];
+  centre /= static_cast<double> (n);
+  std::vector<char> anchored (centroid.size (), 0);
+  std::map<pcl::index_t, long> outward;
+  for (const auto v : convexHullVertices (points))
+  {
+    const Eigen::Vector3d away = (points[v].getVector3fMap ().cast<double> () - centre).normalized ();
+    const double dot = away.dot (normals[v].getNormalVector3fMap ().cast<double> ());
+    if (std::abs (dot) > 0.3) // a normal near the hull's tangent tells little
+      outward[patch[v]] += dot > 0.0 ? 1 : -1;
+    anchored[component[v]] = 1;
+  }
+  for (const auto& [p, votes] : outward)
+    if (votes != 0)
+      links.push_back ({std::numeric_limits<double>::infinity (), p, ground,
+                        static_cast<double> (votes)});
+
+  // Kruskal over the patches, strongest links first; then every tree of the forest is signed
+  // from its root (the ground first): a patch flips when its link says the two disagree.
+  std::sort (links.begin (), links.end (), [] (const Link& x, const Link& y) {
+    return std::tie (y.strength, x.p, x.q) < std::tie (x.strength, y.p, y.q);
+  });
+  pcl::decomp::UnionFind sets (static_cast<std::size_t> (patches) + 1);
+  std::vector<std::vector<std::pair<pcl::index_t, bool>>> forest (patches + 1);
+  for (const auto& l : links)
+    if (sets.unite (l.p, l.q) >= 0)
+    {
+      forest[l.p].emplace_back (l.q, l.evidence < 0.0);
+      forest[l.q].emplace_back (l.p, l.evidence < 0.0);
+    }
+  std::vector<signed char> flip (patches + 1, -1);
+  auto signTree = [&] (pcl::index_t root) {
+    if (flip[root] >= 0)
+      return;
+    flip[root] = 0;
+    queue.assign (1, root);
+    for (std::size_t q = 0; q < queue.size (); ++q)
+      for (const auto& [next, differ] : forest[queue[q]])
+        if (flip[next] < 0)
+        {
+          flip[next] = static_cast<signed char> ((flip[queue[q]] != 0) != differ);
+          queue.push_back (next);
+        }
+  };
+  signTree (ground);
+  for (pcl::index_t p = 0; p < patches; ++p)
+    signTree (p);
+  for (std::size_t i = 0; i < n; ++i)
+    if (flip[patch[i]] > 0)
+    {
+      Eigen::Map<Eigen::Vector3f> nv = normals[i].getNormalVector3fMap ();
+      nv = -nv;
+    }
+  return anchored;
 }
 } // namespace
 
@@ -191,98 +275,10 @@ orientNormalsOutward (const pcl::PointCloud<pcl::PointXYZ>& points,
     }
   }
 
-  std::vector<char> anchored (num_components, 0);
-  if (repair)
-  {
-    // Patches: points joined through confident arcs that agree (|cos| >= 0.9), within 3
-    // arcs of the patch's first point. A wrong arc of the tree flips whole patches.
-    constexpr int hops = 3;
-    std::vector<pcl::index_t> patch (n, -1);
-    std::vector<int> depth (n, 0);
-    pcl::index_t patches = 0;
-    std::vector<pcl::index_t> queue;
-    for (std::size_t seed = 0; seed < n; ++seed)
-    {
-      if (patch[seed] >= 0)
-        continue;
-      queue.assign (1, static_cast<pcl::index_t> (seed));
-      patch[seed] = patches;
-      for (std::size_t q = 0; q < queue.size (); ++q)
-      {
-        const pcl::index_t u = queue[q];
-        for (pcl::index_t a = graph.begin (u); depth[u] < hops && a < graph.end (u); ++a)
-        {
-          const pcl::index_t v = graph.target (a);
-          if (patch[v] >= 0 || arc_cos[a] < 0.9f ||
-              transported (u, v).dot (normals[v].getNormalVector3fMap ()) < 0.0f)
-            continue;
-          patch[v] = patches;
-          depth[v] = depth[u] + 1;
-          queue.push_back (v);
-        }
-      }
-      ++patches;
-    }
-    // Two patches agree by the sum over their arcs of the mirrored cosine (its sign says
-    // agree, its size how sure). On a vertex of the convex hull the outward normal points
-    // away from the centroid: a patch holding hull vertices links to a ground node by
-    // their majority, before any other link.
-    struct Link
-    {
-      double strength;
-      pcl::index_t p, q;
-      double evidence;
-    };
-    std::map<std::pair<pcl::index_t, pcl::index_t>, double> between;
-    for (std::size_t u = 0; u < n; ++u)
-      for (pcl::index_t a = graph.begin (u); a < graph.end (u); ++a)
-      {
-        const pcl::index_t v = graph.target (a);
-        if (patch[u] != patch[v])
-          between[std::minmax (patch[u], patch[v])] +=
-              transported (static_cast<pcl::index_t> (u), v).dot (normals[v].getNormalVector3fMap ());
-      }
-    std::vector<Link> links;
-    links.reserve (between.size ());
-    for (const auto& [pq, e] : between)
-      links.push_back ({std::abs (e), pq.first, pq.second, e});
-    const pcl::index_t ground = patches;
-    Eigen::Vector3d centre = Eigen::Vector3d::Zero ();
-    for (const auto& p : points)
-      centre += p.getVector3fMap ().cast<double> ();
-    centre /= static_cast<double> (n);
-    std::map<pcl::index_t, long> outward;
-    for (const auto v : convexHullVertices (points))
-    {
-      const Eigen::Vector3d away =
-          (points[v].getVector3fMap ().cast<double> () - centre).normalized ();
-      const double dot = away.dot (normals[v].getNormalVector3fMap ().cast<double> ());
-      if (std::abs (dot) > 0.3) // a normal near the hull's tangent tells little
-        outward[patch[v]] += dot > 0.0 ? 1 : -1;
-      anchored[component[v]] = 1;
-    }
-    for (const auto& [p, votes] : outward)
-      if (votes != 0)
-        links.push_back ({std::numeric_limits<double>::infinity (), p, ground,
-                          static_cast<double> (votes)});
-    // Kruskal over the patches, strongest links first, each keeping its parity.
-    std::sort (links.begin (), links.end (), [] (const Link& x, const Link& y) {
-      return std::tie (y.strength, x.p, x.q) < std::tie (x.strength, y.p, y.q);
-    });
-    ParityForest forest (static_cast<std::size_t> (patches) + 1);
-    for (const auto& l : links)
-      forest.join (l.p, l.q, l.evidence < 0.0, ground);
-    for (std::size_t i = 0; i < n; ++i)
-    {
-      bool flip;
-      forest.find (patch[i], flip);
-      if (flip)
-      {
-        Eigen::Map<Eigen::Vector3f> nv = normals[i].getNormalVector3fMap ();
-        nv = -nv;
-      }
-    }
-  }
+  const std::vector<char> anchored =
+      repair ? repairFlippedPatches (points, graph, arc_cos, transported, component,
+                                     centroid, size, normals)
+             : std::vector<char> (num_components, 0);
 
   // A component the hull does not reach is flipped as a whole when most of its normals
   // point towards its centroid.
