@@ -137,7 +137,10 @@ elongatedRegions (const pcl::PointCloud<pcl::PointXYZ>& points, const std::vecto
     const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver (covariance,
                                                                  Eigen::EigenvaluesOnly);
     const Eigen::Vector3d eig = solver.eigenvalues (); // ascending
-    elongated[r] = eig[2] >= min_ratio * min_ratio * std::max (eig[1], 1e-300);
+    // Round across, too: a strip of a table top is long but flat (the middle eigenvalue
+    // over 3 times the smallest; a tube's two are about equal).
+    elongated[r] = eig[2] >= min_ratio * min_ratio * std::max (eig[1], 1e-300) &&
+                   eig[1] <= 3.0 * eig[0];
   }
   return elongated;
 }

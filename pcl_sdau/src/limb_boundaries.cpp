@@ -5,6 +5,8 @@
 
 #include <pcl/decomp/dijkstra.h>
 
+#include <Eigen/Eigenvalues>
+
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -30,12 +32,13 @@ keepPieceWith (pcl::decomp::DijkstraSearch& search, const std::vector<pcl::index
 }
 
 // Per ring of geodesic distance (width ring) from the last search's sources: the mean
-// distance of the ring's points from their centroid.
+// distance of the ring's points from their centroid (centre).
 std::vector<double>
 ringRadii (const pcl::PointCloud<pcl::PointXYZ>& points,
-           const pcl::decomp::DijkstraSearch& search, double ring, std::size_t rings)
+           const pcl::decomp::DijkstraSearch& search, double ring, std::size_t rings,
+           std::vector<Eigen::Vector3d>& centre)
 {
-  std::vector<Eigen::Vector3d> centre (rings, Eigen::Vector3d::Zero ());
+  centre.assign (rings, Eigen::Vector3d::Zero ());
   std::vector<double> members (rings, 0.0), radius (rings, 0.0);
   auto ringOf = [&] (pcl::index_t v) {
     return std::min (rings - 1, static_cast<std::size_t> (search.distance (v) / ring));
@@ -146,6 +149,71 @@ percentile (std::vector<double>& values, double q)
   std::nth_element (values.begin (), values.begin () + k, values.end ());
   return values[k];
 }
+
+// A ring cut is square to the walk from the tip, but an arm that meets a sloping shoulder
+// ends further along on its upper side. Beyond the cut (up to reach), the limb keeps the
+// points that its tube, extended straight, still holds: the axis is the principal direction
+// of the centroids of the 10 rings that end `reach` before the cut; a point is held when its
+// distance from the axis, averaged twice over its walked graph neighbours (one average
+// leaves the 1 % noise too rough), is at most 1.1 times the median of that average over
+// those rings. held[v] is set for the walked points from the cut to `reach` beyond it;
+// returns false (nothing set) when the tube is too short. O(walk * k).
+bool
+holdByTube (const pcl::PointCloud<pcl::PointXYZ>& points, const pcl::decomp::CsrGraph& graph,
+            const pcl::decomp::DijkstraSearch& search,
+            const std::vector<Eigen::Vector3d>& centres, double ring, std::size_t first,
+            double limit, double reach, std::vector<double>& value,
+            std::vector<double>& scratch, std::vector<char>& held)
+{
+  const auto end = static_cast<std::size_t> (std::max (0.0, (limit - reach) / ring));
+  const std::size_t begin = std::max (first, end > 10 ? end - 10 : 0);
+  if (end < begin + 3 || end > centres.size ())
+    return false;
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero ();
+  for (std::size_t i = begin; i < end; ++i)
+    mean += centres[i];
+  mean /= static_cast<double> (end - begin);
+  Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero ();
+  for (std::size_t i = begin; i < end; ++i)
+    scatter += (centres[i] - mean) * (centres[i] - mean).transpose ();
+  const Eigen::Vector3d axis =
+      Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> (scatter).eigenvectors ().col (2);
+
+  const std::vector<pcl::index_t>& walked = search.settled ();
+  for (const auto v : walked)
+  {
+    const Eigen::Vector3d d = points[v].getVector3fMap ().cast<double> () - mean;
+    value[v] = (d - d.dot (axis) * axis).norm ();
+  }
+  for (int pass = 0; pass < 2; ++pass)
+  {
+    for (const auto v : walked)
+    {
+      double sum = value[v], count = 1.0;
+      for (auto arc = graph.begin (v); arc < graph.end (v); ++arc)
+        if (search.isSettled (graph.target (arc)))
+        {
+          sum += value[graph.target (arc)];
+          count += 1.0;
+        }
+      scratch[v] = sum / count;
+    }
+    for (const auto v : walked)
+      value[v] = scratch[v];
+  }
+  std::vector<double> tube;
+  for (const auto v : walked)
+    if (search.distance (v) >= static_cast<double> (begin) * ring &&
+        search.distance (v) < static_cast<double> (end) * ring)
+      tube.push_back (value[v]);
+  if (tube.size () < 10)
+    return false;
+  const double hold = 1.1 * percentile (tube, 0.5);
+  for (const auto v : walked)
+    if (search.distance (v) >= limit && search.distance (v) < limit + reach)
+      held[v] = value[v] <= hold;
+  return true;
+}
 } // namespace
 
 LimbBoundaryStats
@@ -190,6 +258,8 @@ refineLimbBoundaries (const pcl::PointCloud<pcl::PointXYZ>& points,
   const double ring = 2.0 * spacing, window = window_factor * spacing;
   pcl::decomp::DijkstraSearch search (graph);
   std::vector<pcl::index_t> sources;
+  std::vector<double> value (n, 0.0), scratch (n, 0.0); // holdByTube's work space
+  std::vector<char> held (n, 0);
   for (int a = 0; a < parts; ++a)
   {
     const int b = bodyOf (shared[a], elongated && isSet (*elongated, a) ? elongated : nullptr);
@@ -247,7 +317,8 @@ refineLimbBoundaries (const pcl::PointCloud<pcl::PointXYZ>& points,
     // 5 %. Both are taken past the tip's cap (where the radius stops growing) and over at
     // least 4 rings: a short piece (the tip of an arm whose rest went to the body) is judged
     // on the rest of the arm beyond its end.
-    const std::vector<double> radii = ringRadii (points, search, ring, rings);
+    std::vector<Eigen::Vector3d> centres;
+    const std::vector<double> radii = ringRadii (points, search, ring, rings, centres);
     const auto last = static_cast<std::size_t> (length / ring);
     const std::size_t first = std::max (static_cast<std::size_t> (0.3 * length / ring),
                                         capEnd (radii));
@@ -281,11 +352,18 @@ refineLimbBoundaries (const pcl::PointCloud<pcl::PointXYZ>& points,
     // that took the bottom of the torso (seeds 1 and 3 of the 1 % humanoid: 373 and 507
     // torso points, a quarter and a third of the part) give it back.
     const std::vector<pcl::index_t> touched = search.settled ();
+    const double reach = 2.0 * ring;
+    const bool oblique = tube && holdByTube (points, graph, search, centres, ring, first, limit,
+                                             reach, value, scratch, held);
+    auto wants = [&] (pcl::index_t v) {
+      const double d = search.distance (v);
+      return d < limit || (oblique && d < limit + reach && held[v]) ? a : b;
+    };
     std::size_t changed = 0, lost = 0, reached = 0;
     bool far = false;
     for (const auto v : touched)
     {
-      const int want = search.distance (v) < limit ? a : b;
+      const int want = wants (v);
       changed += labels[v] != want;
       lost += labels[v] == a && want == b;
       if (labels[v] == a)
@@ -308,7 +386,7 @@ refineLimbBoundaries (const pcl::PointCloud<pcl::PointXYZ>& points,
     if (changed == 0)
       continue;
     for (const auto v : touched)
-      labels[v] = search.distance (v) < limit ? a : b;
+      labels[v] = wants (v);
     // Both parts stay in one piece: the limb around its tip, the body around its farthest
     // reached point.
     keepPieceWith (search, touched, tip, a, b, labels);

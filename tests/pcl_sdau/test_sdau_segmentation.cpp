@@ -224,27 +224,15 @@ TEST (SDAUSegmentation, GeneratedSamples)
     GTEST_SKIP () << "no generated samples in " << SHAPE_DECOMP_SAMPLES_DIR;
 }
 
-TEST (SDAUSegmentation, GeneratedTableAndStarOnePercentNoise)
+TEST (SDAUSegmentation, GeneratedSamplesOnePercentNoise)
 {
-  // With 1 % noise (sigma about one spacing): table 1-RI 0.018, star 0.042. The star's arms
-  // took 86 to 224 points of the ball each (0.057) while the limb boundaries went by the
-  // rings' point counts, which widen gradually where an arm joins the ball; the rings'
-  // radius holds the crease to about a ring.
-  if (!checkGeneratedSamples ({"_noise1"}, {"table", "star"}))
-    GTEST_SKIP () << "no generated samples in " << SHAPE_DECOMP_SAMPLES_DIR;
-}
-
-// Known failure: the generated humanoid with 1 % noise has its 6 parts (each true part's IoU
-// 0.85 to 0.93) but 1-RI 0.059 (0.056 before the heavy-noise orientation; the torso keeps
-// about 100 and 150 of the arms' points and 150 of the legs'). Before the limb
-// boundaries 0.112; before the heavy-noise markers it had 5 parts. Tried without success
-// (global settings; docs/BENCHMARKS.md): concave penalty 5 or 50, noise factor 0.3 or 1,
-// merge threshold 0.7, geodesic markers only, MLS smoothing of the positions before the
-// fits, min-cut boundaries in a band weighted by concavity, segmenting a voxel-averaged
-// cloud, an axis-distance test for the points near a limb's boundary.
-TEST (SDAUSegmentation, DISABLED_GeneratedHumanoidOnePercentNoise)
-{
-  if (!checkGeneratedSamples ({"_noise1"}, {"humanoid"}))
+  // With 1 % noise (sigma about one spacing): table 1-RI 0.016, star 0.041, humanoid 0.046.
+  // The star's arms took 86 to 224 points of the ball each (0.057) while the limb boundaries
+  // went by the rings' point counts, which widen gradually where an arm joins the ball; the
+  // rings' radius holds the crease to about a ring. The humanoid's arms meet the shoulders
+  // obliquely: with the ring cut alone the torso kept about 100 and 150 of their points
+  // (0.059); the tube's extension beyond the cut gives them back.
+  if (!checkGeneratedSamples ({"_noise1"}))
     GTEST_SKIP () << "no generated samples in " << SHAPE_DECOMP_SAMPLES_DIR;
 }
 

@@ -16,13 +16,16 @@
 #include <pcl/segmentation/sdau/region_merging.h>
 #include <pcl/segmentation/sdau_segmentation.h>
 
+#include <pcl/decomp/label_io.h>
 #include <pcl/features/normal_3d.h>
+#include <pcl/io/pcd_io.h>
 #include <pcl/search/kdtree.h>
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <limits>
 #include <random>
 #include <set>
@@ -663,10 +666,12 @@ TEST (SDAUSteps, ElongatedRegionsAreLongerThanTwiceTheirWidth)
   const auto shape = sdau_test::sampleUnion (
       {sdau_test::Part::box ({0, 0, 0}, {1.0, 0.8, 0.05}),
        sdau_test::Part::capsule ({0, 0, -0.05}, {0, 0, -1.0}, 0.1),
-       sdau_test::Part::capsule ({1.0, 0, 0.3}, {1.0, 0, 0.3}, 0.3)},
-      6000, 4);
+       sdau_test::Part::capsule ({1.0, 0, 0.3}, {1.0, 0, 0.3}, 0.3),
+       sdau_test::Part::box ({-1.6, 0, 0}, {0.6, 0.15, 0.05})},
+      8000, 4);
   const std::vector<char> elongated = elongatedRegions (*shape.cloud, shape.labels, 2.0);
-  EXPECT_EQ (elongated, (std::vector<char>{0, 1, 0})); // plate, leg, ball
+  // plate, leg, ball, and a strip: long but flat (a table top's corner piece under noise)
+  EXPECT_EQ (elongated, (std::vector<char>{0, 1, 0, 0}));
 }
 
 namespace
@@ -810,11 +815,62 @@ TEST (SDAUSteps, LimbBoundariesOfLegsThatTouch)
     refineLimbBoundaries (*shape.cloud, g.graph, g.spacing, 30.0, 0.15, labels, nullptr,
                           with_hint ? &elongated : nullptr, nullptr);
     const auto truth = partSizes (shape.labels, 4), found = partSizes (labels, 4);
-    for (int leg = 2; leg < 4; ++leg)
-      if (with_hint)
-        EXPECT_NEAR (double (found[leg]), double (truth[leg]), 0.02 * double (truth[leg]));
-      else // no limb: 90 % of the legs' boundaries is not with the torso
+    if (!with_hint)
+    {
+      for (int leg = 2; leg < 4; ++leg) // no limb: 90 % of the legs' boundaries is not with the torso
         EXPECT_GT (double (found[leg]), 1.04 * double (truth[leg]));
+      continue;
+    }
+    // Most given points are back in the torso (94 of 128), and each leg is its true part
+    // but for a few percent of it (the boundary's ragged edge under the noise).
+    std::size_t given = 0, back = 0;
+    std::vector<std::size_t> wrong (4, 0);
+    for (std::size_t i = 0; i < labels.size (); ++i)
+    {
+      const Eigen::Vector3f p = (*shape.cloud)[i].getVector3fMap ();
+      if (shape.labels[i] == 0 && std::abs (p.x ()) < 0.06f && p.z () < 0.05f)
+      {
+        ++given;
+        back += labels[i] == 0;
+      }
+      for (int leg = 2; leg < 4; ++leg)
+        wrong[leg] += (labels[i] == leg) != (shape.labels[i] == leg);
+    }
+    EXPECT_GT (double (back), 0.66 * double (given));
+    for (int leg = 2; leg < 4; ++leg)
+      EXPECT_LT (double (wrong[leg]), 0.06 * double (truth[leg])) << "leg " << leg;
+  }
+}
+
+TEST (SDAUSteps, LimbBoundariesFollowAnObliqueJunction)
+{
+  // The generated humanoid with 1 % noise (samples/): its arms meet the shoulders' slope at
+  // about 30 degrees through a fillet. From the true parts, a ring cut square to the walk
+  // from the hand leaves the top of each arm's root in the torso; the tube's straight
+  // extension gives most of it back (ring cut alone: 148 and 158 points wrong, 14 %; with
+  // the extension 102 and 106).
+  const std::filesystem::path dir (SHAPE_DECOMP_SAMPLES_DIR);
+  sdau_test::LabelledCloud shape;
+  std::string error;
+  if (pcl::io::loadPCDFile ((dir / "humanoid_cloud_noise1.pcd").string (), *shape.cloud) != 0 ||
+      !pcl::decomp::readLabels ((dir / "humanoid_cloud.labels").string (), shape.labels, error,
+                                static_cast<long> (shape.cloud->size ())))
+    GTEST_SKIP () << "no generated humanoid in " << dir;
+  const Graph g = graphOf (shape);
+  std::vector<int> labels = shape.labels;
+  const std::vector<char> elongated = elongatedRegions (*shape.cloud, labels, 2.0);
+  refineLimbBoundaries (*shape.cloud, g.graph, g.spacing, 30.0, 0.15, labels, nullptr,
+                        &elongated);
+  const auto truth = partSizes (shape.labels, 6);
+  for (int arm = 2; arm < 4; ++arm)
+  {
+    std::size_t missed = 0, taken = 0;
+    for (std::size_t i = 0; i < labels.size (); ++i)
+    {
+      missed += shape.labels[i] == arm && labels[i] != arm;
+      taken += shape.labels[i] != arm && labels[i] == arm;
+    }
+    EXPECT_LT (double (missed + taken), 0.11 * double (truth[arm])) << "arm " << arm;
   }
 }
 

@@ -55,9 +55,10 @@ reseedTrappedMarkers (const pcl::decomp::CsrGraph& graph, const pcl::Indices& ma
                       const std::vector<int>& labels, std::size_t min_size, double radius,
                       std::vector<float>& cost);
 
-/** \brief Regions longer than wide: the root of the ratio of the two largest eigenvalues of
-  * a region's point covariance is at least min_ratio (a leg or an arm; a table top's corner
-  * or a head are not). O(n).
+/** \brief Regions longer than wide and round across: the root of the ratio of the two
+  * largest eigenvalues of a region's point covariance is at least min_ratio, and the middle
+  * eigenvalue is at most 3 times the smallest (a leg or an arm; a table top's corner, a
+  * strip of the top or a head are not). O(n).
   * \param[in] points the cloud
   * \param[in] labels region per point, 0..k-1
   * \param[in] min_ratio smallest length-to-width ratio

@@ -31,7 +31,10 @@ struct LimbBoundaryStats
   * from their centroid) stays at the limb's along a tube and grows where the rings spread
   * over the body. The new boundary is the first of two rings wider than (1 + tolerance)
   * times the limb's median ring radius, searched from half the limb's length to window
-  * spacings beyond its old end. A part that is no tube (a ball on a neck) gets its boundary
+  * spacings beyond its old end. That cut is square to the walk; where a tube meets its body
+  * obliquely (an arm on a sloping shoulder) the limb also keeps, up to 2 rings beyond the
+  * cut, the points its straight extension holds (distance from the axis of the last rings,
+  * averaged over the neighbours, within 1.1 times the tube's). A part that is no tube (a ball on a neck) gets its boundary
   * at the narrowest ring after its widest one, when that ring is at least 15 % narrower; if
   * the part is not smaller than its body (a head that grew into the upper torso), only when
   * the rings then grow wider than its widest one within the walk.
@@ -43,7 +46,7 @@ struct LimbBoundaryStats
   * tip's cap, over 4 rings at least). A move may give at most half of the part to the body,
   * and no extremity lying far beyond the new boundary (that is another limb fused to this
   * one). Both parts are kept connected.
-  * O(sum over limbs of (limb + window area) log n): two Dijkstra searches per limb.
+  * O(sum over limbs of (limb + window area) (log n + k)): two Dijkstra searches per limb.
   * \param[in] points the points of the graph's nodes
   * \param[in] graph the kNN graph (weights: distances)
   * \param[in] spacing the mean point spacing (ring width and window unit)
