@@ -277,8 +277,9 @@ public:
     * limb (a part with one main neighbour) meets the body, and the minima rule stops the
     * limb short of it or lets it run over. Walking rings of geodesic distance from the limb's
     * tip, the boundary moves to the first ring whose radius is 15 % above the limb's median
-    * ring radius, searched within this many spacings beyond the old boundary
-    * (sdau/limb_boundaries.h); a part that is no tube but has a waist (a head on its neck)
+    * ring radius, searched within this many spacings beyond the old boundary (where the
+    * limb meets the body obliquely it keeps up to 2 rings more that its straight tube
+    * holds; sdau/limb_boundaries.h); a part that is no tube but has a waist (a head on its neck)
     * is cut at the waist. Default 40 (30 left half an arm short of its body on one of the
     * 1 % humanoids); 0 disables. On clean clouds the crease is sharper than the rings, so the
     * rule is off there. */
