@@ -5,16 +5,15 @@
  * ground-truth labels, and shapes built from capsules with exact oracles.
  */
 #include "cloud_fixtures.h"
+#include "sample_clouds.h"
 
 #include <pcl/decomp/dijkstra.h>
-#include <pcl/decomp/label_io.h>
 #include <pcl/segmentation/sdau/centrality.h>
 #include <pcl/segmentation/sdau/knn_graph.h>
 #include <pcl/segmentation/sdau/skeleton_simplification.h>
 #include <pcl/segmentation/sdau/skeleton_smoothing.h>
 #include <pcl/segmentation/sdau_skeleton.h>
 
-#include <pcl/io/pcd_io.h>
 #include <pcl/kdtree/kdtree_flann.h>
 
 #include <gtest/gtest.h>
@@ -34,29 +33,7 @@ using pcl::sdau::SemanticEdge;
 using pcl::sdau::SemanticGraph;
 using pcl::sdau::Skeleton;
 
-/** A sample cloud with its ground-truth labels, or an empty cloud when absent. */
-sdau_test::LabelledCloud
-loadSample (const std::string& name, const std::string& variant = "")
-{
-  sdau_test::LabelledCloud out;
-  const std::string base = std::string (SHAPE_DECOMP_SAMPLES_DIR) + "/" + name + "_cloud";
-  std::ifstream probe (base + variant + ".pcd");
-  if (!probe)
-    return out;
-  if (pcl::io::loadPCDFile (base + variant + ".pcd", *out.cloud) != 0)
-  {
-    out.cloud->clear ();
-    return out;
-  }
-  std::string error;
-  if (!pcl::decomp::readLabels (base + ".labels", out.labels, error,
-                                static_cast<long> (out.cloud->size ())))
-  {
-    ADD_FAILURE () << error;
-    out.cloud->clear ();
-  }
-  return out;
-}
+using sdau_test::loadSample;
 
 /** The sample when present, otherwise the shape built from capsules (same part layout). */
 sdau_test::LabelledCloud

@@ -2,6 +2,7 @@
  * SPDX-License-Identifier: BSD-3-Clause
  */
 #include "cloud_fixtures.h"
+#include "sample_clouds.h"
 
 #include <pcl/segmentation/sdau/contour_points.h>
 #include <pcl/segmentation/sdau/crease_folds.h>
@@ -16,16 +17,13 @@
 #include <pcl/segmentation/sdau/region_merging.h>
 #include <pcl/segmentation/sdau_segmentation.h>
 
-#include <pcl/decomp/label_io.h>
 #include <pcl/features/normal_3d.h>
-#include <pcl/io/pcd_io.h>
 #include <pcl/search/kdtree.h>
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
-#include <filesystem>
 #include <limits>
 #include <random>
 #include <set>
@@ -849,13 +847,9 @@ TEST (SDAUSteps, LimbBoundariesFollowAnObliqueJunction)
   // from the hand leaves the top of each arm's root in the torso; the tube's straight
   // extension gives most of it back (ring cut alone: 148 and 158 points wrong, 14 %; with
   // the extension 102 and 106).
-  const std::filesystem::path dir (SHAPE_DECOMP_SAMPLES_DIR);
-  sdau_test::LabelledCloud shape;
-  std::string error;
-  if (pcl::io::loadPCDFile ((dir / "humanoid_cloud_noise1.pcd").string (), *shape.cloud) != 0 ||
-      !pcl::decomp::readLabels ((dir / "humanoid_cloud.labels").string (), shape.labels, error,
-                                static_cast<long> (shape.cloud->size ())))
-    GTEST_SKIP () << "no generated humanoid in " << dir;
+  const auto shape = sdau_test::loadSample ("humanoid", "_noise1");
+  if (shape.cloud->empty ())
+    GTEST_SKIP () << "no generated humanoid in " << SHAPE_DECOMP_SAMPLES_DIR;
   const Graph g = graphOf (shape);
   std::vector<int> labels = shape.labels;
   const std::vector<char> elongated = elongatedRegions (*shape.cloud, labels, 2.0);
