@@ -14,6 +14,8 @@ namespace pcl
 {
 namespace sdau
 {
+namespace detail
+{
 
 namespace
 {
@@ -213,5 +215,6 @@ findCorePoint (const pcl::decomp::CsrGraph& graph, const std::vector<double>& f)
   return best;
 }
 
+} // namespace detail
 } // namespace sdau
 } // namespace pcl

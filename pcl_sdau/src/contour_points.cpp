@@ -15,6 +15,8 @@ namespace pcl
 {
 namespace sdau
 {
+namespace detail
+{
 
 namespace
 {
@@ -257,5 +259,6 @@ findContourPoints (const pcl::PointCloud<pcl::PointXYZ>& projected, float radius
   return contour;
 }
 
+} // namespace detail
 } // namespace sdau
 } // namespace pcl

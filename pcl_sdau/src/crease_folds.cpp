@@ -9,6 +9,8 @@ namespace pcl
 {
 namespace sdau
 {
+namespace detail
+{
 
 std::vector<char>
 findConcaveFolds (const pcl::PointCloud<pcl::PointXYZ>& points,
@@ -38,5 +40,6 @@ findConcaveFolds (const pcl::PointCloud<pcl::PointXYZ>& points,
   return fold;
 }
 
+} // namespace detail
 } // namespace sdau
 } // namespace pcl

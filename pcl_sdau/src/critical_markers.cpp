@@ -14,6 +14,8 @@ namespace pcl
 {
 namespace sdau
 {
+namespace detail
+{
 namespace
 {
 float
@@ -169,5 +171,6 @@ clusterRepresentatives (const pcl::PointCloud<pcl::PointXYZ>& points,
   return markers;
 }
 
+} // namespace detail
 } // namespace sdau
 } // namespace pcl

@@ -14,6 +14,8 @@ namespace pcl
 {
 namespace sdau
 {
+namespace detail
+{
 
 pcl::Indices
 findGeodesicExtremities (const pcl::decomp::CsrGraph& graph, int num_sources,
@@ -119,5 +121,6 @@ findGeodesicExtremities (const pcl::decomp::CsrGraph& graph, int num_sources,
   return extremities;
 }
 
+} // namespace detail
 } // namespace sdau
 } // namespace pcl

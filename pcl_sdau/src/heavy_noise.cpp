@@ -15,6 +15,8 @@ namespace pcl
 {
 namespace sdau
 {
+namespace detail
+{
 
 NoiseEstimate
 estimateNoise (const pcl::PointCloud<pcl::PointXYZ>& points,
@@ -206,5 +208,6 @@ elongatedRegions (const pcl::PointCloud<pcl::PointXYZ>& points, const std::vecto
   return elongated;
 }
 
+} // namespace detail
 } // namespace sdau
 } // namespace pcl

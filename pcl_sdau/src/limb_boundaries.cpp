@@ -17,6 +17,8 @@ namespace pcl
 {
 namespace sdau
 {
+namespace detail
+{
 namespace
 {
 // Nodes of label `from` among `nodes` not connected to `keep` through `from` become `to`.
@@ -413,5 +415,6 @@ refineLimbBoundaries (const pcl::PointCloud<pcl::PointXYZ>& points,
   return stats;
 }
 
+} // namespace detail
 } // namespace sdau
 } // namespace pcl

@@ -10,6 +10,8 @@ namespace pcl
 {
 namespace sdau
 {
+namespace detail
+{
 
 Eigen::Vector3d
 LocalQuadric::project (const Eigen::Vector3d& p) const
@@ -91,5 +93,6 @@ fitLocalQuadric (const pcl::PointCloud<pcl::PointXYZ>& points, const pcl::Indice
   return q;
 }
 
+} // namespace detail
 } // namespace sdau
 } // namespace pcl

@@ -16,6 +16,8 @@ namespace pcl
 {
 namespace sdau
 {
+namespace detail
+{
 namespace
 {
 // Milliseconds since the previous call.
@@ -145,5 +147,6 @@ findMarkers (const pcl::PointCloud<pcl::PointXYZ>& points, const pcl::decomp::Cs
   return set;
 }
 
+} // namespace detail
 } // namespace sdau
 } // namespace pcl

@@ -17,6 +17,8 @@ namespace pcl
 {
 namespace sdau
 {
+namespace detail
+{
 
 std::vector<char>
 minimaRuleBoundary (const std::vector<float>& k2, const std::vector<float>& variation,
@@ -207,5 +209,6 @@ growParts (const pcl::PointCloud<pcl::PointXYZ>& points, const pcl::decomp::CsrG
   return growth;
 }
 
+} // namespace detail
 } // namespace sdau
 } // namespace pcl

@@ -95,7 +95,7 @@ estimateSurfaceNoise (const pcl::PointCloud<pcl::PointXYZ>& points, double reach
       for (std::ptrdiff_t j = 0; j < static_cast<std::ptrdiff_t> (m); ++j)
       {
         tree.nearestKSearch ((*shared)[sample[j]], k + 1, nb, d2);
-        const LocalQuadric q = fitLocalQuadric (points, nb, {});
+        const detail::LocalQuadric q = detail::fitLocalQuadric (points, nb, {});
         rms[j] = q.valid ? q.rms : std::numeric_limits<double>::quiet_NaN ();
         radius2[j] = d2.empty () ? 0.0 : d2.back ();
       }

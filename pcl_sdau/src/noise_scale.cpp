@@ -10,6 +10,8 @@ namespace pcl
 {
 namespace sdau
 {
+namespace detail
+{
 
 NoiseScale
 noiseScale (const SurfaceNoise& noise, int neighbours, double threshold, double gain,
@@ -32,5 +34,6 @@ noiseScale (const SurfaceNoise& noise, int neighbours, double threshold, double 
   return scale;
 }
 
+} // namespace detail
 } // namespace sdau
 } // namespace pcl

@@ -10,6 +10,8 @@ namespace pcl
 {
 namespace sdau
 {
+namespace detail
+{
 
 void
 runNoiseStep (const PipelineInput& in, const SDAUParameters::Noise& parameters,
@@ -46,5 +48,6 @@ runNoiseStep (const PipelineInput& in, const SDAUParameters::Noise& parameters,
   }
 }
 
+} // namespace detail
 } // namespace sdau
 } // namespace pcl

@@ -23,6 +23,8 @@ namespace pcl
 {
 namespace sdau
 {
+namespace detail
+{
 namespace
 {
 // The vertices of the cloud's convex hull (none for fewer than 4 points or a flat cloud).
@@ -319,5 +321,6 @@ orientNormalsOutward (const pcl::PointCloud<pcl::PointXYZ>& points,
   orient (points, graph, normals, &repair, noise_rise, threads);
 }
 
+} // namespace detail
 } // namespace sdau
 } // namespace pcl

@@ -13,6 +13,8 @@ namespace pcl
 {
 namespace sdau
 {
+namespace detail
+{
 
 void
 computeNormalVariation (const pcl::PointCloud<pcl::PointXYZ>& points,
@@ -55,5 +57,6 @@ computeNormalVariation (const pcl::PointCloud<pcl::PointXYZ>& points,
   }
 }
 
+} // namespace detail
 } // namespace sdau
 } // namespace pcl

@@ -12,6 +12,8 @@ namespace pcl
 {
 namespace sdau
 {
+namespace detail
+{
 
 namespace
 {
@@ -166,5 +168,6 @@ mergeParts (const pcl::PointCloud<pcl::PointXYZ>& points, const pcl::decomp::Csr
   }
 }
 
+} // namespace detail
 } // namespace sdau
 } // namespace pcl

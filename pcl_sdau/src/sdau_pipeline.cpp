@@ -56,7 +56,7 @@ private:
 // the noise layer's thickness).
 void
 orientedNormals (const PipelineInput& in, const std::vector<pcl::Indices>& neighbourhoods,
-                 const pcl::decomp::CsrGraph& graph, const NoiseEstimate& noise,
+                 const pcl::decomp::CsrGraph& graph, const detail::NoiseEstimate& noise,
                  const SDAUParameters& par, unsigned int threads,
                  pcl::PointCloud<pcl::Normal>& normals)
 {
@@ -65,23 +65,23 @@ orientedNormals (const PipelineInput& in, const std::vector<pcl::Indices>& neigh
   else
     estimateNormals (in.points, neighbourhoods, threads, normals);
   if (par.normals.orient_normals || in.normals.empty ())
-    orientNormalsOutward (in.points, graph, normals, par.normals,
-                          par.noise.rise_threshold * noise.thickness, threads);
+    detail::orientNormalsOutward (in.points, graph, normals, par.normals,
+                                  par.noise.rise_threshold * noise.thickness, threads);
 }
 // Steps 5 to 7, unless the caller gave the markers.
-MarkerSet
-markersFor (const PipelineInput& in, const PipelineResults& res, const NoiseEstimate& noise,
+detail::MarkerSet
+markersFor (const PipelineInput& in, const PipelineResults& res, const detail::NoiseEstimate& noise,
             const SDAUParameters& par, unsigned int threads)
 {
   if (in.markers.empty ())
-    return findMarkers (in.points, res.graph, res.spacing, noise, par, in.scan_order, threads);
-  MarkerSet given;
+    return detail::findMarkers (in.points, res.graph, res.spacing, noise, par, in.scan_order, threads);
+  detail::MarkerSet given;
   given.markers = in.markers;
   return given;
 }
 
 void
-storeMarkers (MarkerSet& markers, PipelineResults& res)
+storeMarkers (detail::MarkerSet& markers, PipelineResults& res)
 {
   res.markers = std::move (markers.markers);
   res.contour = std::move (markers.contour);
@@ -102,9 +102,9 @@ runPipeline (const PipelineInput& caller, const SDAUParameters& par, PipelineRes
   const unsigned int threads = threadCount (par.run.threads);
   // The noise estimate, sigma and the spacing apart; with the projection on, every later step
   // works on the points moved onto their local surface.
-  NoiseStepResult noise_step;
+  detail::NoiseStepResult noise_step;
   progress.report ("noise", kNoiseStart);
-  runNoiseStep (caller, par.noise, threads, noise_step);
+  detail::runNoiseStep (caller, par.noise, threads, noise_step);
   const PipelineInput& in = noise_step.work (caller);
   res.surface_noise = noise_step.estimate;
   res.projected = noise_step.projected;
@@ -123,17 +123,17 @@ runPipeline (const PipelineInput& caller, const SDAUParameters& par, PipelineRes
   // The normal variation first: its median is the noise estimate the next steps adapt to.
   SurfaceEstimate& surface = res.surface;
   progress.report ("normals", kNormalsStart);
-  computeNormalVariation (in.points, in.neighbours.indices, surface.variation,
-                          surface.variation_variance, threads);
-  NoiseEstimate noise =
-      estimateNoise (in.points, in.neighbours.indices, surface.variation, par.noise, threads);
+  detail::computeNormalVariation (in.points, in.neighbours.indices, surface.variation,
+                                  surface.variation_variance, threads);
+  detail::NoiseEstimate noise =
+      detail::estimateNoise (in.points, in.neighbours.indices, surface.variation, par.noise, threads);
   if (par.noise.adaptive_scale && !in.neighbours.indices.empty ())
-    noise.scale = noiseScale (res.surface_noise,
-                              static_cast<int> (in.neighbours.indices[0].size ()),
-                              par.growing.concavity_threshold, par.noise.curvature_gain,
-                              par.noise.fit_growth_limit, in.points.size ());
-  const FitNeighbourhoods fit =
-      fitNeighbourhoods (in.points, in.neighbours.indices, noise, par.noise, threads);
+    noise.scale = detail::noiseScale (res.surface_noise,
+                                      static_cast<int> (in.neighbours.indices[0].size ()),
+                                      par.growing.concavity_threshold, par.noise.curvature_gain,
+                                      par.noise.fit_growth_limit, in.points.size ());
+  const detail::FitNeighbourhoods fit =
+      detail::fitNeighbourhoods (in.points, in.neighbours.indices, noise, par.noise, threads);
   const std::vector<pcl::Indices>& neighbourhoods = fit.lists (in.neighbours.indices);
   orientedNormals (in, neighbourhoods, res.graph, noise, par, threads, surface.normals);
   res.timings.normals = clock.lap ();
@@ -146,16 +146,16 @@ runPipeline (const PipelineInput& caller, const SDAUParameters& par, PipelineRes
   res.fit_neighbours = fit.neighbours;
 
   progress.report ("markers", kMarkersStart);
-  MarkerSet markers = markersFor (in, res, noise, par, threads);
+  detail::MarkerSet markers = markersFor (in, res, noise, par, threads);
   clock.lap ();
   progress.report ("growing", kGrowingStart);
-  Growth growth = growParts (in.points, res.graph, res.spacing, surface, noise, fit.radius,
-                             markers.markers, par);
+  detail::Growth growth = detail::growParts (in.points, res.graph, res.spacing, surface, noise, fit.radius,
+                                             markers.markers, par);
   res.concavity_threshold = growth.threshold;
   res.timings.growing = clock.lap ();
   progress.report ("merging", kMergingStart);
-  mergeParts (in.points, res.graph, res.spacing, growth.concave, noise, markers.tips, par,
-              growth.labels);
+  detail::mergeParts (in.points, res.graph, res.spacing, growth.concave, noise, markers.tips, par,
+                      growth.labels);
   res.labels = std::move (growth.labels);
   storeMarkers (markers, res);
   res.timings.merging = clock.lap ();

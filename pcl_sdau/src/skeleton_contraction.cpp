@@ -13,6 +13,8 @@ namespace pcl
 {
 namespace sdau
 {
+namespace detail
+{
 
 Eigen::Vector3d
 repulsiveForce (const pcl::PointCloud<pcl::PointXYZ>& points, const Eigen::Vector3f& x,
@@ -42,13 +44,13 @@ contractSkeleton (const pcl::PointCloud<pcl::PointXYZ>& points,
   if (!(par.step > 0.0) || !(par.push >= 0.0) || par.neighbours < 3 || par.max_iterations < 1 ||
       !query)
   {
-    PCL_ERROR ("[pcl::sdau::contractSkeleton] step must be > 0, push >= 0, neighbours >= 3, "
+    PCL_ERROR ("[pcl::sdau::detail::contractSkeleton] step must be > 0, push >= 0, neighbours >= 3, "
                "iterations >= 1 and a search given\n");
     return false;
   }
   if (!normals.empty () && normals.size () != points.size ())
   {
-    PCL_ERROR ("[pcl::sdau::contractSkeleton] %zu normals for %zu points\n", normals.size (),
+    PCL_ERROR ("[pcl::sdau::detail::contractSkeleton] %zu normals for %zu points\n", normals.size (),
                points.size ());
     return false;
   }
@@ -113,5 +115,6 @@ contractSkeleton (const pcl::PointCloud<pcl::PointXYZ>& points,
   return true;
 }
 
+} // namespace detail
 } // namespace sdau
 } // namespace pcl

@@ -12,6 +12,8 @@ namespace pcl
 {
 namespace sdau
 {
+namespace detail
+{
 
 Skeleton
 buildInitialSkeleton (const pcl::PointCloud<pcl::PointXYZ>& points,
@@ -36,7 +38,7 @@ buildInitialSkeleton (const pcl::PointCloud<pcl::PointXYZ>& points,
   {
     if (m < 0 || static_cast<std::size_t> (m) >= points.size () || !from_core.isSettled (m))
     {
-      PCL_WARN ("[pcl::sdau::buildInitialSkeleton] marker %d is not connected to the core "
+      PCL_WARN ("[pcl::sdau::detail::buildInitialSkeleton] marker %d is not connected to the core "
                 "point; it gets no branch\n",
                 static_cast<int> (m));
       continue;
@@ -71,5 +73,6 @@ buildInitialSkeleton (const pcl::PointCloud<pcl::PointXYZ>& points,
   return skeleton;
 }
 
+} // namespace detail
 } // namespace sdau
 } // namespace pcl

@@ -83,7 +83,7 @@ estimateGraphNormals (const pcl::PointCloud<pcl::PointXYZ>& points,
                                                             nrm.curvature))
       nrm.normal_x = nrm.normal_y = nrm.normal_z = std::numeric_limits<float>::quiet_NaN ();
   }
-  orientNormalsOutward (points, graph, normals);
+  detail::orientNormalsOutward (points, graph, normals);
 }
 
 // The extremities of the average geodesic distance.
@@ -95,8 +95,8 @@ extremityMarkers (const pcl::decomp::CsrGraph& graph, const SDAUSkeletonParamete
       static_cast<std::size_t> (par.min_extremity_component),
       static_cast<std::size_t> (par.min_extremity_fraction * static_cast<double> (n)));
   std::vector<double> field;
-  return findGeodesicExtremities (graph, par.extremity_sources, par.extremity_persistence,
-                                  min_component, field);
+  return detail::findGeodesicExtremities (graph, par.extremity_sources, par.extremity_persistence,
+                                          min_component, field);
 }
 
 // Step 3: the initial skeleton contracted by the repulsive force.
@@ -122,7 +122,7 @@ contract (const SkeletonInput& in, const pcl::PointCloud<pcl::Normal>& normals,
   }
   pcl::KdTreeFLANN<pcl::PointXYZ> tree (false);
   tree.setInputCloud (stride > 1 ? pcl::PointCloud<pcl::PointXYZ>::ConstPtr (sources) : in.points);
-  const NeighbourQuery query = [&tree, stride] (const Eigen::Vector3f& x, int k, pcl::Indices& nn,
+  const detail::NeighbourQuery query = [&tree, stride] (const Eigen::Vector3f& x, int k, pcl::Indices& nn,
                                                 std::vector<float>& d2) {
     pcl::PointXYZ q (x.x (), x.y (), x.z ());
     tree.nearestKSearch (q, k, nn, d2);
@@ -130,14 +130,14 @@ contract (const SkeletonInput& in, const pcl::PointCloud<pcl::Normal>& normals,
       for (auto& i : nn)
         i = static_cast<pcl::index_t> (i * stride);
   };
-  ContractionParameters cp;
+  detail::ContractionParameters cp;
   cp.step = par.step_factor * in.spacing;
   // The push must clear the gaps of the sparser sources (spacing grows like sqrt (stride)
   // on a surface), or a start point just below them slides out between two of them.
   cp.push = par.push_factor * in.spacing * std::sqrt (static_cast<double> (stride));
   cp.neighbours = par.force_neighbours;
   cp.max_iterations = par.max_iterations;
-  return contractSkeleton (points, normals, query, cp, skeleton);
+  return detail::contractSkeleton (points, normals, query, cp, skeleton);
 }
 
 // Step 7: loops on the level sets of the distance from O. kNN arcs across a thin wall
@@ -211,17 +211,17 @@ bool
 initialSkeleton (const SkeletonInput& in, const pcl::decomp::CsrGraph& graph,
                  const SDAUSkeletonParameters::Centrality& par, Lap& lap, SkeletonResults& res)
 {
-  res.centrality = estimateCentrality (graph, par.centrality_sources, par.centrality_seed,
-                                       &res.centrality_sources, par.centrality_max_nodes,
-                                       in.points.get ());
-  res.core_point = findCorePoint (graph, res.centrality);
+  res.centrality = detail::estimateCentrality (graph, par.centrality_sources, par.centrality_seed,
+                                               &res.centrality_sources, par.centrality_max_nodes,
+                                               in.points.get ());
+  res.core_point = detail::findCorePoint (graph, res.centrality);
   lap (&SDAUSkeletonTimings::centrality);
   if (res.core_point < 0)
     return failed ("no core point (empty graph)", res);
   pcl::decomp::DijkstraSearch from_core (graph);
   from_core.run ({res.core_point});
   res.core_distance = from_core.distances ();
-  res.initial = buildInitialSkeleton (*in.points, from_core, res.markers, in.labels);
+  res.initial = detail::buildInitialSkeleton (*in.points, from_core, res.markers, in.labels);
   lap (&SDAUSkeletonTimings::paths);
   return true;
 }
@@ -249,9 +249,9 @@ runSkeletonPipeline (const SkeletonInput& in, const pcl::decomp::CsrGraph& graph
   }
   lap (&SDAUSkeletonTimings::contraction);
   res.smoothed = res.contracted;
-  smoothSkeleton (par.smoothing.smoothing_angle, par.smoothing.smoothing_passes, res.smoothed);
+  detail::smoothSkeleton (par.smoothing.smoothing_angle, par.smoothing.smoothing_passes, res.smoothed);
   lap (&SDAUSkeletonTimings::smoothing);
-  res.simplified = simplifySkeleton (res.smoothed, par.smoothing.min_label_run);
+  res.simplified = detail::simplifySkeleton (res.smoothed, par.smoothing.min_label_run);
   lap (&SDAUSkeletonTimings::simplification);
   if (par.loops.find_loops)
     res.loops = findLoops (graph, res.normals, res.core_point, in.spacing, par.loops);

@@ -9,6 +9,8 @@ namespace pcl
 {
 namespace sdau
 {
+namespace detail
+{
 
 Skeleton
 simplifySkeleton (const Skeleton& in, int min_run, std::vector<int>* cleaned_labels)
@@ -66,5 +68,6 @@ simplifySkeleton (const Skeleton& in, int min_run, std::vector<int>* cleaned_lab
   return out;
 }
 
+} // namespace detail
 } // namespace sdau
 } // namespace pcl

@@ -10,6 +10,8 @@ namespace pcl
 {
 namespace sdau
 {
+namespace detail
+{
 namespace
 {
 double
@@ -63,5 +65,6 @@ maxTurningAngle (const Skeleton& skeleton)
   return worst;
 }
 
+} // namespace detail
 } // namespace sdau
 } // namespace pcl

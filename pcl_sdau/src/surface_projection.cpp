@@ -14,6 +14,8 @@ namespace pcl
 {
 namespace sdau
 {
+namespace detail
+{
 
 bool
 projectOnLocalSurface (const pcl::PointCloud<pcl::PointXYZ>& points, const SurfaceNoise& noise,
@@ -67,5 +69,6 @@ projectOnLocalSurface (const pcl::PointCloud<pcl::PointXYZ>& points, const Surfa
   return true;
 }
 
+} // namespace detail
 } // namespace sdau
 } // namespace pcl

@@ -104,25 +104,25 @@ TEST (SDAUNoiseScale, HandComputedValues)
   e.spacing = 1.0;
   e.sigma = 1.0;
   // gain 0.18, threshold 0.02: m = 17 (0.18 / 0.02)^(2/3) = 17 * 9^(2/3) = 73.55 -> 74.
-  pcl::sdau::NoiseScale s = pcl::sdau::noiseScale (e, 17, 0.02, 0.18, 8.0, 10000);
+  pcl::sdau::detail::NoiseScale s = pcl::sdau::detail::noiseScale (e, 17, 0.02, 0.18, 8.0, 10000);
   EXPECT_EQ (s.fit_neighbours, 74);
   EXPECT_NEAR (s.curvature_floor, 0.18 * std::pow (17.0 / 74.0, 1.5), 1e-12);
   EXPECT_LE (s.curvature_floor, 0.02);
   // Growth limit 2: at most 34 points, the floor left is 0.18 (1/2)^1.5 = 0.0636.
-  s = pcl::sdau::noiseScale (e, 17, 0.02, 0.18, 2.0, 10000);
+  s = pcl::sdau::detail::noiseScale (e, 17, 0.02, 0.18, 2.0, 10000);
   EXPECT_EQ (s.fit_neighbours, 34);
   EXPECT_NEAR (s.curvature_floor, 0.18 * std::pow (0.5, 1.5), 1e-12);
   // A fit never holds more than the cloud.
-  s = pcl::sdau::noiseScale (e, 17, 0.02, 0.18, 8.0, 50);
+  s = pcl::sdau::detail::noiseScale (e, 17, 0.02, 0.18, 8.0, 50);
   EXPECT_EQ (s.fit_neighbours, 50);
   // Light noise: the smallest fit already has its floor below the threshold.
   e.sigma = 0.05; // floor at 17: 0.009
-  s = pcl::sdau::noiseScale (e, 17, 0.02, 0.18, 8.0, 10000);
+  s = pcl::sdau::detail::noiseScale (e, 17, 0.02, 0.18, 8.0, 10000);
   EXPECT_EQ (s.fit_neighbours, 17);
   EXPECT_NEAR (s.curvature_floor, 0.18 * 0.05, 1e-12);
   // No noise: the kNN fits and no floor.
   e.sigma = 0.0;
-  s = pcl::sdau::noiseScale (e, 17, 0.02, 0.18, 8.0, 10000);
+  s = pcl::sdau::detail::noiseScale (e, 17, 0.02, 0.18, 8.0, 10000);
   EXPECT_EQ (s.fit_neighbours, 17);
   EXPECT_EQ (s.curvature_floor, 0.0);
 }
@@ -137,7 +137,7 @@ TEST (SDAUNoiseScale, MonotoneInNoise)
   for (double sigma = 0.0; sigma <= 3.0; sigma += 0.05)
   {
     e.sigma = sigma;
-    const pcl::sdau::NoiseScale s = pcl::sdau::noiseScale (e, 17, 0.02, 0.18, 8.0, 100000);
+    const pcl::sdau::detail::NoiseScale s = pcl::sdau::detail::noiseScale (e, 17, 0.02, 0.18, 8.0, 100000);
     EXPECT_GE (s.fit_neighbours, last) << sigma;
     if (s.fit_neighbours < 8 * 17)
       EXPECT_LE (s.curvature_floor, 0.02 + 1e-12) << sigma;

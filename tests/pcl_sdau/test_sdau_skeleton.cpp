@@ -275,10 +275,10 @@ TEST (SDAUSkeleton, SmoothingRemovesAPlantedZigZag)
     const float offset = (i % 2 ? 0.05f : -0.05f) * (i < 40 ? 1.0f : 0.0f);
     previous = s.addNode ({0.1f * i, offset, 0}, previous, i, 0, i < 40 ? Skeleton::PATH : Skeleton::MARKER);
   }
-  ASSERT_GT (pcl::sdau::maxTurningAngle (s), 1.5);
-  const int passes = pcl::sdau::smoothSkeleton (M_PI / 6, 20, s);
+  ASSERT_GT (pcl::sdau::detail::maxTurningAngle (s), 1.5);
+  const int passes = pcl::sdau::detail::smoothSkeleton (M_PI / 6, 20, s);
   EXPECT_GT (passes, 0);
-  EXPECT_LE (pcl::sdau::maxTurningAngle (s), M_PI / 6 + 1e-6);
+  EXPECT_LE (pcl::sdau::detail::maxTurningAngle (s), M_PI / 6 + 1e-6);
   double deviation = 0.0;
   for (const auto& p : s.points)
     deviation = std::max (deviation, static_cast<double> (std::abs (p.y ())));
@@ -300,7 +300,7 @@ TEST (SDAUSkeleton, SimplificationIgnoresLabelFlicker)
   for (int v = previous; v >= 0; v = s.parent[v])
     branch.push_back (v);
   s.branches.push_back (branch);
-  const Skeleton simple = pcl::sdau::simplifySkeleton (s, 3);
+  const Skeleton simple = pcl::sdau::detail::simplifySkeleton (s, 3);
   ASSERT_EQ (simple.size (), 3u); // O, one joint, the marker
   EXPECT_EQ (simple.kinds[0], Skeleton::CORE);
   EXPECT_EQ (simple.kinds[1], Skeleton::JOINT);
@@ -324,12 +324,12 @@ TEST (SDAUSkeleton, CentralitySamplingErrorIsSmall)
   for (std::size_t i = 0; i < c.cloud->size (); ++i)
     tree.nearestKSearch ((*c.cloud)[i], 11, nn[i], d2[i]);
   const auto graph = pcl::sdau::buildKnnGraph (nn, d2, 0.0);
-  const auto exact = pcl::sdau::estimateCentrality (graph, 0, 0);
-  const auto exact_core = pcl::sdau::findCorePoint (graph, exact);
+  const auto exact = pcl::sdau::detail::estimateCentrality (graph, 0, 0);
+  const auto exact_core = pcl::sdau::detail::findCorePoint (graph, exact);
   double worst = 0.0, mean = 0.0;
   for (const int sources : {8, 16, 64})
   {
-    const auto f = pcl::sdau::estimateCentrality (graph, sources, 0);
+    const auto f = pcl::sdau::detail::estimateCentrality (graph, sources, 0);
     worst = mean = 0.0;
     for (std::size_t i = 0; i < f.size (); ++i)
     {
@@ -337,7 +337,7 @@ TEST (SDAUSkeleton, CentralitySamplingErrorIsSmall)
       worst = std::max (worst, e);
       mean += e / f.size ();
     }
-    const auto core = pcl::sdau::findCorePoint (graph, f);
+    const auto core = pcl::sdau::detail::findCorePoint (graph, f);
     const double core_offset = ((*c.cloud)[core].getVector3fMap () -
                                 (*c.cloud)[exact_core].getVector3fMap ()).norm ();
     std::printf ("centrality, %d of %zu sources: mean relative error %.4f, max %.4f, O moved "
@@ -358,14 +358,14 @@ TEST (SDAUSkeleton, CentralitySamplingErrorIsSmall)
     for (const std::size_t max_nodes : {188, 94})
     {
       pcl::Indices sources;
-      const auto f = pcl::sdau::estimateCentrality (graph, 8, 0, &sources, max_nodes,
-                                                    straight ? c.cloud.get () : nullptr);
+      const auto f = pcl::sdau::detail::estimateCentrality (graph, 8, 0, &sources, max_nodes,
+                                                            straight ? c.cloud.get () : nullptr);
       ASSERT_EQ (f.size (), exact.size ());
       EXPECT_EQ (sources.size (), 8u);
       mean = 0.0;
       for (std::size_t i = 0; i < f.size (); ++i)
         mean += std::abs (f[i] - exact[i]) / exact[i] / f.size ();
-      const auto core = pcl::sdau::findCorePoint (graph, f);
+      const auto core = pcl::sdau::detail::findCorePoint (graph, f);
       std::printf ("centrality on %zu cells (%s arcs), 8 sources: mean relative error %.4f, "
                    "estimate's O has exact f %.4g (exact minimum %.4g), |O| %.3f\n",
                    max_nodes, straight ? "straight" : "through-cell", mean, exact[core],
@@ -389,7 +389,7 @@ TEST (SDAUSkeleton, CoarseGraphCellsPartitionTheGraph)
   for (std::size_t i = 0; i < c.cloud->size (); ++i)
     tree.nearestKSearch ((*c.cloud)[i], 11, nn[i], d2[i]);
   const auto graph = pcl::sdau::buildKnnGraph (nn, d2, 0.0);
-  const auto coarse = pcl::sdau::coarsenGraph (graph, 10); // arcs through the cells
+  const auto coarse = pcl::sdau::detail::coarsenGraph (graph, 10); // arcs through the cells
   ASSERT_EQ (coarse.seeds.size (), 150u);
   ASSERT_EQ (coarse.graph.numNodes (), 150u);
   double mass = 0.0;

@@ -29,6 +29,7 @@
 #include <set>
 
 using namespace pcl::sdau;
+using namespace pcl::sdau::detail;
 
 namespace
 {
@@ -591,10 +592,10 @@ TEST (SDAUSteps, GeodesicNoiseFloorDropsShallowTips)
   }
   const pcl::decomp::CsrGraph graph (next, arcs, true);
   std::vector<double> field;
-  const pcl::Indices all = pcl::sdau::findGeodesicExtremities (graph, 4, 0.05, 10, field);
+  const pcl::Indices all = pcl::sdau::detail::findGeodesicExtremities (graph, 4, 0.05, 10, field);
   EXPECT_EQ (all.size (), 4u);
   const pcl::Indices deep =
-      pcl::sdau::findGeodesicExtremities (graph, 4, 0.05, 10, field, {}, 2.0);
+      pcl::sdau::detail::findGeodesicExtremities (graph, 4, 0.05, 10, field, {}, 2.0);
   ASSERT_EQ (deep.size (), 3u);
   for (const auto t : deep)
     EXPECT_TRUE (t == 30 || t == 60 || t == 90) << t;

@@ -14,6 +14,8 @@ namespace pcl
 {
 namespace sdau
 {
+namespace detail
+{
 
 /** \brief A coarse version of a graph: the geodesic Voronoi cells of every stride-th node.
   *
@@ -81,5 +83,6 @@ estimateCentrality (const pcl::decomp::CsrGraph& graph, int num_sources, unsigne
 pcl::index_t
 findCorePoint (const pcl::decomp::CsrGraph& graph, const std::vector<double>& f);
 
+} // namespace detail
 } // namespace sdau
 } // namespace pcl

@@ -12,6 +12,8 @@ namespace pcl
 {
 namespace sdau
 {
+namespace detail
+{
 
 /** \brief A projection plane: origin and an orthonormal frame (u, v in the plane). */
 struct ProjectionPlane
@@ -52,5 +54,6 @@ pcl::Indices
 findContourPoints (const pcl::PointCloud<pcl::PointXYZ>& projected, float radius,
                    unsigned int threads = 1);
 
+} // namespace detail
 } // namespace sdau
 } // namespace pcl

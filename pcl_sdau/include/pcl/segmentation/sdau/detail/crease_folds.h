@@ -13,6 +13,8 @@ namespace pcl
 {
 namespace sdau
 {
+namespace detail
+{
 
 /** \brief Points on sharp concave folds (beyond the paper).
   *
@@ -35,5 +37,6 @@ findConcaveFolds (const pcl::PointCloud<pcl::PointXYZ>& points,
                   const pcl::PointCloud<pcl::Normal>& normals, const pcl::decomp::CsrGraph& graph,
                   double min_angle);
 
+} // namespace detail
 } // namespace sdau
 } // namespace pcl

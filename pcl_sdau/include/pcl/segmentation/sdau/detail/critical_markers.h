@@ -14,6 +14,8 @@ namespace pcl
 {
 namespace sdau
 {
+namespace detail
+{
 
 /** \brief Hull points H_p (SDAU step 6): the contour points on or near the 2D convex hull.
   *
@@ -51,5 +53,6 @@ pcl::Indices
 clusterRepresentatives (const pcl::PointCloud<pcl::PointXYZ>& points,
                         const std::vector<pcl::Indices>& clusters, const Eigen::Vector3f& centre);
 
+} // namespace detail
 } // namespace sdau
 } // namespace pcl

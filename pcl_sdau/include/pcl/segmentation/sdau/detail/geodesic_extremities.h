@@ -12,6 +12,8 @@ namespace pcl
 {
 namespace sdau
 {
+namespace detail
+{
 
 /** \brief 3D extremity markers from a geodesic field (beyond the paper).
   *
@@ -46,5 +48,6 @@ findGeodesicExtremities (const pcl::decomp::CsrGraph& graph, int num_sources,
                          const std::vector<pcl::index_t>& node_order = {},
                          double min_absolute_persistence = 0.0);
 
+} // namespace detail
 } // namespace sdau
 } // namespace pcl

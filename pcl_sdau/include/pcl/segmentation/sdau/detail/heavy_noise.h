@@ -16,6 +16,8 @@ namespace pcl
 {
 namespace sdau
 {
+namespace detail
+{
 
 /** \brief The noise estimate the steps adapt to. */
 struct NoiseEstimate
@@ -123,5 +125,6 @@ std::vector<char>
 elongatedRegions (const pcl::PointCloud<pcl::PointXYZ>& points, const std::vector<int>& labels,
                   double min_ratio, double max_roundness);
 
+} // namespace detail
 } // namespace sdau
 } // namespace pcl

@@ -14,6 +14,8 @@ namespace pcl
 {
 namespace sdau
 {
+namespace detail
+{
 
 /** \brief What refineLimbBoundaries did. */
 struct LimbBoundaryStats
@@ -76,5 +78,6 @@ refineLimbBoundaries (const pcl::PointCloud<pcl::PointXYZ>& points,
                       const SDAUParameters::Noise& parameters, std::vector<int>& labels,
                       LimbContext& context);
 
+} // namespace detail
 } // namespace sdau
 } // namespace pcl

@@ -15,6 +15,8 @@ namespace pcl
 {
 namespace sdau
 {
+namespace detail
+{
 
 /** \brief A height function h (u, v) = c0 + c1 u + c2 v + c3 u^2 + c4 u v + c5 v^2 over the
   * tangent plane of a neighbourhood (the plane of its weighted principal components). */
@@ -46,5 +48,6 @@ LocalQuadric
 fitLocalQuadric (const pcl::PointCloud<pcl::PointXYZ>& points, const pcl::Indices& neighbours,
                  const std::vector<double>& weights);
 
+} // namespace detail
 } // namespace sdau
 } // namespace pcl

@@ -15,6 +15,8 @@ namespace pcl
 {
 namespace sdau
 {
+namespace detail
+{
 
 /** \brief The markers the regions grow from, with what found them. */
 struct MarkerSet
@@ -53,5 +55,6 @@ findMarkers (const pcl::PointCloud<pcl::PointXYZ>& points, const pcl::decomp::Cs
              double spacing, const NoiseEstimate& noise, const SDAUParameters& parameters,
              const std::vector<pcl::index_t>& scan_order, unsigned int threads);
 
+} // namespace detail
 } // namespace sdau
 } // namespace pcl

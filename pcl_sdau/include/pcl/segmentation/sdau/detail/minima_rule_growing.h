@@ -15,6 +15,8 @@ namespace pcl
 {
 namespace sdau
 {
+namespace detail
+{
 
 /** \brief Points where growth stops (SDAU step 8): the minima rule and the normal-variation
   * constraint.
@@ -100,5 +102,6 @@ growParts (const pcl::PointCloud<pcl::PointXYZ>& points, const pcl::decomp::CsrG
            double spacing, const SurfaceEstimate& surface, const NoiseEstimate& noise,
            double fit_radius, const pcl::Indices& markers, const SDAUParameters& parameters);
 
+} // namespace detail
 } // namespace sdau
 } // namespace pcl

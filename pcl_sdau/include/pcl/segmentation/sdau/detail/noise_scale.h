@@ -9,6 +9,8 @@ namespace pcl
 {
 namespace sdau
 {
+namespace detail
+{
 
 /** \brief The scale of SDAU's local fits under noise, and the curvature noise left at it.
   *
@@ -38,5 +40,6 @@ NoiseScale
 noiseScale (const SurfaceNoise& noise, int neighbours, double threshold, double gain,
             double growth_limit, std::size_t points);
 
+} // namespace detail
 } // namespace sdau
 } // namespace pcl

@@ -11,6 +11,8 @@ namespace pcl
 {
 namespace sdau
 {
+namespace detail
+{
 
 /** \brief What the noise step hands to the rest of the pipeline. */
 struct NoiseStepResult
@@ -39,5 +41,6 @@ void
 runNoiseStep (const PipelineInput& in, const SDAUParameters::Noise& parameters,
               unsigned int threads, NoiseStepResult& result);
 
+} // namespace detail
 } // namespace sdau
 } // namespace pcl

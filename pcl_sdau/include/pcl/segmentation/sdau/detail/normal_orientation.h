@@ -12,6 +12,8 @@ namespace pcl
 {
 namespace sdau
 {
+namespace detail
+{
 
 /** \brief Orient normals consistently and outward (SDAU step 2; convexity depends on the sign).
   *
@@ -67,5 +69,6 @@ orientNormalsOutward (const pcl::PointCloud<pcl::PointXYZ>& points,
                       const SDAUParameters::Normals& repair, double noise_rise,
                       unsigned int threads = 1);
 
+} // namespace detail
 } // namespace sdau
 } // namespace pcl

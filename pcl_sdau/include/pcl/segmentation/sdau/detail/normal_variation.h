@@ -12,6 +12,8 @@ namespace pcl
 {
 namespace sdau
 {
+namespace detail
+{
 
 /** \brief Normal variation (SDAU step 4).
   *
@@ -30,5 +32,6 @@ computeNormalVariation (const pcl::PointCloud<pcl::PointXYZ>& points,
                         std::vector<float>& variation, std::vector<float>& variance,
                         unsigned int threads = 1);
 
+} // namespace detail
 } // namespace sdau
 } // namespace pcl

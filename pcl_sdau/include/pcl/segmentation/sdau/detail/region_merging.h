@@ -14,6 +14,8 @@ namespace pcl
 {
 namespace sdau
 {
+namespace detail
+{
 
 /** \brief When two adjacent regions merge for a boundary that is not concave. */
 struct ConcaveMergeCriteria
@@ -89,5 +91,6 @@ mergeParts (const pcl::PointCloud<pcl::PointXYZ>& points, const pcl::decomp::Csr
             double spacing, const std::vector<char>& concave, const NoiseEstimate& noise,
             const pcl::Indices& tips, const SDAUParameters& parameters, std::vector<int>& labels);
 
+} // namespace detail
 } // namespace sdau
 } // namespace pcl

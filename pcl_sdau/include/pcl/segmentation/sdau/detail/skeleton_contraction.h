@@ -16,6 +16,8 @@ namespace pcl
 {
 namespace sdau
 {
+namespace detail
+{
 
 /** \brief The k nearest cloud points of a query position: fills indices and squared
   * distances (e.g. a pcl::KdTreeFLANN behind a lambda, which keeps this header light). */
@@ -73,5 +75,6 @@ contractSkeleton (const pcl::PointCloud<pcl::PointXYZ>& points,
                   const pcl::PointCloud<pcl::Normal>& normals, const NeighbourQuery& query,
                   const ContractionParameters& parameters, Skeleton& skeleton);
 
+} // namespace detail
 } // namespace sdau
 } // namespace pcl

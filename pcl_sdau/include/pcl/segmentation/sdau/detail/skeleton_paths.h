@@ -14,6 +14,8 @@ namespace pcl
 {
 namespace sdau
 {
+namespace detail
+{
 
 /** \brief The initial skeleton (SDAU section 5, step 2): the shortest path on the
   * neighbourhood graph from every critical marker to the core point O.
@@ -32,5 +34,6 @@ buildInitialSkeleton (const pcl::PointCloud<pcl::PointXYZ>& points,
                       const pcl::decomp::DijkstraSearch& from_core, const pcl::Indices& markers,
                       const std::vector<int>& labels);
 
+} // namespace detail
 } // namespace sdau
 } // namespace pcl

@@ -9,6 +9,8 @@ namespace pcl
 {
 namespace sdau
 {
+namespace detail
+{
 
 /** \brief Label-driven simplification (SDAU section 5, step 5): along each path the change of
   * part label gives a joint; the simplified skeleton joins the critical points, the joints
@@ -29,5 +31,6 @@ namespace sdau
 Skeleton
 simplifySkeleton (const Skeleton& skeleton, int min_run, std::vector<int>* cleaned_labels = nullptr);
 
+} // namespace detail
 } // namespace sdau
 } // namespace pcl

@@ -9,6 +9,8 @@ namespace pcl
 {
 namespace sdau
 {
+namespace detail
+{
 
 /** \brief Smoothing (SDAU section 5, step 4): from O outwards, where the angle between the
   * two segments meeting at a node exceeds max_angle, the node is replaced by the mean of its
@@ -31,5 +33,6 @@ smoothSkeleton (double max_angle, int max_passes, Skeleton& skeleton);
 double
 maxTurningAngle (const Skeleton& skeleton);
 
+} // namespace detail
 } // namespace sdau
 } // namespace pcl

@@ -12,6 +12,8 @@ namespace pcl
 {
 namespace sdau
 {
+namespace detail
+{
 
 /** \brief Denoising by projection on the local surface (moving least squares, Alexa et al.
   * 2003): each point moves onto the quadric (fitLocalQuadric) fitted to the points within
@@ -34,5 +36,6 @@ projectOnLocalSurface (const pcl::PointCloud<pcl::PointXYZ>& points, const Surfa
                        double radius_factor, int min_points, unsigned int threads,
                        pcl::PointCloud<pcl::PointXYZ>& projected);
 
+} // namespace detail
 } // namespace sdau
 } // namespace pcl
