@@ -25,6 +25,7 @@
 #include <vector>
 
 using namespace pcl::sdau;
+using namespace pcl::sdau::detail;
 
 namespace
 {
