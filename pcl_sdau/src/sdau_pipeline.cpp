@@ -91,36 +91,36 @@ storeMarkers (detail::MarkerSet& markers, PipelineResults& res)
   res.timings.clustering = markers.clustering_ms;
   res.timings.markers = markers.geodesic_ms;
 }
-} // namespace
-
+// Step 1's graph: the mean spacing, then the kNN graph without its long arcs. False when all
+// points coincide.
 bool
-runPipeline (const PipelineInput& caller, const SDAUParameters& par, PipelineResults& res,
-             pcl::decomp::detail::ProgressReporter& progress)
+buildGraph (const PipelineInput& in, const SDAUParameters& par, unsigned int threads,
+            PipelineResults& res)
 {
-  res = PipelineResults ();
-  StageClock clock;
-  const unsigned int threads = threadCount (par.run.threads);
-  // The noise estimate, sigma and the spacing apart; with the projection on, every later step
-  // works on the points moved onto their local surface.
-  detail::NoiseStepResult noise_step;
-  progress.report ("noise", kNoiseStart);
-  detail::runNoiseStep (caller, par.noise, threads, noise_step);
-  const PipelineInput& in = noise_step.work (caller);
-  res.surface_noise = noise_step.estimate;
-  res.projected = noise_step.projected;
-  res.timings.noise = clock.lap ();
   res.spacing = meanSpacing (in.neighbours.indices, in.neighbours.sqr_distances);
   if (!(res.spacing > 0.0))
   {
     PCL_ERROR ("[pcl::SDAUSegmentation::segment] all points coincide: no point spacing\n");
-    res = PipelineResults ();
     return false;
   }
-  progress.report ("graph", kGraphStart);
   res.graph = neighbourGraph (in.neighbours, res.spacing, par.graph, threads);
-  res.timings.knn = clock.lap ();
+  return true;
+}
 
-  // The normal variation first: its median is the noise estimate the next steps adapt to.
+// What the surface steps hand on to the markers and the growing.
+struct SurfaceStep
+{
+  detail::NoiseEstimate noise;
+  double fit_radius = 0.0; ///< median radius of the wide fits (heavy noise; 0: none)
+};
+
+// Steps 2 to 4 into res.surface: the normal variation first (its median is the noise estimate
+// the next steps adapt to), the fit neighbourhoods, the oriented normals, the curvatures.
+SurfaceStep
+estimateSurface (const PipelineInput& in, const SDAUParameters& par, unsigned int threads,
+                 pcl::decomp::detail::ProgressReporter& progress, StageClock& clock,
+                 PipelineResults& res)
+{
   SurfaceEstimate& surface = res.surface;
   progress.report ("normals", kNormalsStart);
   detail::computeNormalVariation (in.points, in.neighbours.indices, surface.variation,
@@ -144,13 +144,43 @@ runPipeline (const PipelineInput& caller, const SDAUParameters& par, PipelineRes
   res.noise_level = noise.level;
   res.noise_thickness = noise.thickness;
   res.fit_neighbours = fit.neighbours;
+  return {noise, fit.radius};
+}
+} // namespace
+
+bool
+runPipeline (const PipelineInput& caller, const SDAUParameters& par, PipelineResults& res,
+             pcl::decomp::detail::ProgressReporter& progress)
+{
+  res = PipelineResults ();
+  StageClock clock;
+  const unsigned int threads = threadCount (par.run.threads);
+  // The noise estimate, sigma and the spacing apart; with the projection on, every later step
+  // works on the points moved onto their local surface.
+  detail::NoiseStepResult noise_step;
+  progress.report ("noise", kNoiseStart);
+  detail::runNoiseStep (caller, par.noise, threads, noise_step);
+  const PipelineInput& in = noise_step.work (caller);
+  res.surface_noise = noise_step.estimate;
+  res.projected = noise_step.projected;
+  res.timings.noise = clock.lap ();
+  progress.report ("graph", kGraphStart);
+  if (!buildGraph (in, par, threads, res))
+  {
+    res = PipelineResults ();
+    return false;
+  }
+  res.timings.knn = clock.lap ();
+
+  const SurfaceStep surface_step = estimateSurface (in, par, threads, progress, clock, res);
+  const detail::NoiseEstimate& noise = surface_step.noise;
 
   progress.report ("markers", kMarkersStart);
   detail::MarkerSet markers = markersFor (in, res, noise, par, threads);
   clock.lap ();
   progress.report ("growing", kGrowingStart);
-  detail::Growth growth = detail::growParts (in.points, res.graph, res.spacing, surface, noise, fit.radius,
-                                             markers.markers, par);
+  detail::Growth growth = detail::growParts (in.points, res.graph, res.spacing, res.surface, noise,
+                                             surface_step.fit_radius, markers.markers, par);
   res.concavity_threshold = growth.threshold;
   res.timings.growing = clock.lap ();
   progress.report ("merging", kMergingStart);
