@@ -18,8 +18,8 @@ namespace sdau
 {
 namespace
 {
-// Points per kd-tree leaf: small leaves prune more, large ones cost fewer node visits; the
-// query time is flat from about 8 to 24 (bench_sdau_segmentation, kNN stage).
+// Points per kd-tree leaf, a cost constant (the lists are exact whatever it is): small leaves
+// prune more, large ones cost fewer node visits. Not tuned.
 constexpr std::size_t kKnnLeafSize = 16;
 
 struct CloudAdaptor

@@ -61,6 +61,14 @@ range (pcl::index_t first, pcl::index_t count)
   return r;
 }
 
+// Each point of the block first .. first + count - 1 lists the whole block (itself included).
+void
+listBlock (std::vector<pcl::Indices>& neighbours, pcl::index_t first, pcl::index_t count)
+{
+  for (pcl::index_t i = first; i < first + count; ++i)
+    neighbours[i] = range (first, count);
+}
+
 // Grid of side x side points with the given spacing, index = row * side + column.
 pcl::PointCloud<pcl::PointXYZ>
 grid (int side, float spacing)
@@ -147,12 +155,9 @@ TEST (SDAUFormulas, NormalVariationOfPlanarSetsIsZero)
                                {1, -1, 0}, {0, 1, -1}, {-1, 0, 1}, {1, 1, -2},
                                {0, 0, 0}, {1, 1, 1}, {3, 3, 3}});
   std::vector<pcl::Indices> neighbours (cloud.size ());
-  for (int i = 0; i < 4; ++i)
-    neighbours[i] = range (0, 4);
-  for (int i = 4; i < 8; ++i)
-    neighbours[i] = range (4, 4);
-  for (int i = 8; i < 11; ++i)
-    neighbours[i] = range (8, 3);
+  listBlock (neighbours, 0, 4);
+  listBlock (neighbours, 4, 4);
+  listBlock (neighbours, 8, 3);
   std::vector<float> variation, variance;
   computeNormalVariation (cloud, neighbours, variation, variance);
   ASSERT_EQ (variation.size (), cloud.size ());
@@ -179,12 +184,9 @@ TEST (SDAUFormulas, NormalVariationOfKnownEigenvalues)
   positions.emplace_back (0, 0, 5);
   const auto cloud = cloudOf (positions);
   std::vector<pcl::Indices> neighbours (cloud.size ());
-  for (int i = 0; i < 6; ++i)
-    neighbours[i] = range (0, 6);
-  for (int i = 6; i < 12; ++i)
-    neighbours[i] = range (6, 6);
-  for (int i = 12; i < 20; ++i)
-    neighbours[i] = range (12, 8);
+  listBlock (neighbours, 0, 6);
+  listBlock (neighbours, 6, 6);
+  listBlock (neighbours, 12, 8);
   neighbours[20] = range (0, 6);
   // The documented threads parameter: 1 (the default) and 2 give the same values.
   for (const unsigned int threads : {1u, 2u})
@@ -221,12 +223,9 @@ TEST (SDAUFormulas, NormalVariationVarianceIsThePopulationVarianceOverTheList)
   positions.emplace_back (40, 0, 0); // 18
   const auto cloud = cloudOf (positions);
   std::vector<pcl::Indices> neighbours (cloud.size ());
-  for (int i = 0; i < 6; ++i)
-    neighbours[i] = range (0, 6);
-  for (int i = 6; i < 12; ++i)
-    neighbours[i] = range (6, 6);
-  for (int i = 12; i < 16; ++i)
-    neighbours[i] = range (12, 4);
+  listBlock (neighbours, 0, 6);
+  listBlock (neighbours, 6, 6);
+  listBlock (neighbours, 12, 4);
   // 16: neighbours 0 (sqrt(3),0,0), 6 (13,0,0), 12 (20,0,0), collinear: own k_p = 0.
   neighbours[16] = {0, 6, 12};
   // 17: two neighbours, so its own k_p = 0 (fewer than 3) but V_kp still averages them.
