@@ -17,7 +17,7 @@
 #include <pcl/decomp/segmentation_metrics.h>
 #include <pcl/segmentation/sdau_segmentation.h>
 #include <pcl/segmentation/sdau_skeleton.h>
-#include <pcl/segmentation/sdau/noise_estimation.h>
+#include <pcl/segmentation/sdau/detail/noise_estimation.h>
 
 #include <pcl/console/parse.h>
 #include <pcl/console/print.h>
@@ -307,12 +307,13 @@ runCloud (const CloudEntry& e, const Method& m, Result& r, std::string& error)
   }
   else if (m.name.compare (0, 14, "noise_estimate") == 0)
   {
-    // The estimate alone (sdau/noise_estimation.h, as SDAUSegmentation runs it); one part.
+    // The estimate alone (sdau/detail/noise_estimation.h, as SDAUSegmentation runs it); one part.
     const pcl::SDAUParameters defaults;
     double reach = defaults.noise.estimate_reach, q = defaults.noise.estimate_quantile;
     for (const auto& [k, v] : m.options)
       (k == "reach" ? reach : q) = std::atof (v.c_str ());
-    const pcl::sdau::SurfaceNoise est = pcl::sdau::estimateSurfaceNoise (*cloud, reach, q);
+    const pcl::sdau::SurfaceNoise est =
+        pcl::sdau::detail::estimateSurfaceNoise (*cloud, reach, q);
     r.seconds = cpuSeconds () - start;
     r.noise = est.sigma / e.diagonal;
     r.spacing = est.spacing / e.diagonal;

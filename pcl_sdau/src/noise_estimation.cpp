@@ -1,7 +1,8 @@
 /*
  * SPDX-License-Identifier: BSD-3-Clause
  */
-#include <pcl/segmentation/sdau/noise_estimation.h>
+#include <pcl/segmentation/sdau/detail/noise_estimation.h>
+
 #include <pcl/segmentation/sdau/detail/local_surface_fit.h>
 #include <pcl/segmentation/sdau/thread_count.h>
 
@@ -14,6 +15,8 @@
 namespace pcl
 {
 namespace sdau
+{
+namespace detail
 {
 
 namespace
@@ -142,5 +145,6 @@ estimateSurfaceNoise (const pcl::PointCloud<pcl::PointXYZ>& points, double reach
   return e;
 }
 
+} // namespace detail
 } // namespace sdau
 } // namespace pcl

@@ -2,6 +2,7 @@
  * SPDX-License-Identifier: BSD-3-Clause
  */
 #include <pcl/segmentation/sdau/detail/noise_step.h>
+#include <pcl/segmentation/sdau/detail/noise_estimation.h>
 #include <pcl/segmentation/sdau/detail/surface_projection.h>
 
 #include <pcl/search/kdtree.h>

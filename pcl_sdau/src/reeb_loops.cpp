@@ -1,7 +1,7 @@
 /*
  * SPDX-License-Identifier: BSD-3-Clause
  */
-#include <pcl/segmentation/sdau/reeb_loops.h>
+#include <pcl/segmentation/sdau/detail/reeb_loops.h>
 
 #include <pcl/decomp/union_find.h>
 
@@ -14,6 +14,8 @@
 namespace pcl
 {
 namespace sdau
+{
+namespace detail
 {
 
 std::vector<ReebLoop>
@@ -186,5 +188,6 @@ findReebLoops (const pcl::decomp::CsrGraph& graph, const std::vector<double>& fi
   return loops;
 }
 
+} // namespace detail
 } // namespace sdau
 } // namespace pcl

@@ -2,6 +2,7 @@
  * SPDX-License-Identifier: BSD-3-Clause
  */
 #include <pcl/segmentation/sdau/semantic_graph.h>
+#include <pcl/segmentation/sdau/detail/semantic_graph.h>
 
 #include <pcl/decomp/union_find.h>
 
@@ -45,6 +46,8 @@ SemanticGraph::cycleRank () const
   return static_cast<int> (edges.size ()) - static_cast<int> (nodes.size ()) + components;
 }
 
+namespace detail
+{
 namespace
 {
 
@@ -325,5 +328,6 @@ buildSemanticGraph (const pcl::PointCloud<pcl::PointXYZ>& points,
   return g;
 }
 
+} // namespace detail
 } // namespace sdau
 } // namespace pcl

@@ -7,6 +7,8 @@
 #include <pcl/segmentation/sdau/detail/centrality.h>
 #include <pcl/segmentation/sdau/detail/geodesic_extremities.h>
 #include <pcl/segmentation/sdau/detail/normal_orientation.h>
+#include <pcl/segmentation/sdau/detail/reeb_loops.h>
+#include <pcl/segmentation/sdau/detail/semantic_graph.h>
 #include <pcl/segmentation/sdau/detail/skeleton_contraction.h>
 #include <pcl/segmentation/sdau/detail/skeleton_paths.h>
 #include <pcl/segmentation/sdau/detail/skeleton_simplification.h>
@@ -170,8 +172,9 @@ findLoops (const pcl::decomp::CsrGraph& graph, const pcl::PointCloud<pcl::Normal
   const pcl::decomp::CsrGraph surface (std::move (offsets), std::move (targets), std::move (weights));
   pcl::decomp::DijkstraSearch on_surface (surface);
   on_surface.run ({core});
-  return findReebLoops (surface, on_surface.distances (), par.loop_bin_factor * spacing,
-                        par.min_loop_piece, par.min_loop_span);
+  return detail::findReebLoops (surface, on_surface.distances (),
+                                par.loop_bin_factor * spacing, par.min_loop_piece,
+                                par.min_loop_span);
 }
 
 bool
@@ -256,8 +259,9 @@ runSkeletonPipeline (const SkeletonInput& in, const pcl::decomp::CsrGraph& graph
   if (par.loops.find_loops)
     res.loops = findLoops (graph, res.normals, res.core_point, in.spacing, par.loops);
   lap (&SDAUSkeletonTimings::loops);
-  res.graph = buildSemanticGraph (*in.points, graph, in.labels, res.simplified, res.markers,
-                                  res.core_point, res.loops, par.semantic_graph);
+  res.graph = detail::buildSemanticGraph (*in.points, graph, in.labels, res.simplified,
+                                          res.markers, res.core_point, res.loops,
+                                          par.semantic_graph);
   lap (&SDAUSkeletonTimings::graph);
   lap.totals ();
   return true;

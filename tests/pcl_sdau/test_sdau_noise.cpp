@@ -7,7 +7,7 @@
  */
 #include "cloud_fixtures.h"
 
-#include <pcl/segmentation/sdau/noise_estimation.h>
+#include <pcl/segmentation/sdau/detail/noise_estimation.h>
 #include <pcl/segmentation/sdau/detail/noise_scale.h>
 #include <pcl/segmentation/sdau_segmentation.h>
 #include <pcl/segmentation/sdau_parameters.h>
@@ -54,7 +54,7 @@ TEST (SDAUNoiseEstimate, SphereSigmaWithinThirtyPercent)
       // The diagonal of the clean sphere's box is 2 sqrt (3) r; noise widens it a little.
       const double sigma = level * 2.0 * std::sqrt (3.0) * radius;
       const auto cloud = noisySphere (10000, radius, sigma, seed);
-      const pcl::sdau::SurfaceNoise e = pcl::sdau::estimateSurfaceNoise (*cloud);
+      const pcl::sdau::SurfaceNoise e = pcl::sdau::detail::estimateSurfaceNoise (*cloud);
       EXPECT_NEAR (e.sigma / sigma, 1.0, 0.3) << level << " seed " << seed;
       EXPECT_NEAR (e.level (), e.sigma / e.diagonal, 1e-12);
       // The noise-free spacing of n uniform points on area A is about 1 / (2 sqrt (n / A)).
@@ -67,7 +67,7 @@ TEST (SDAUNoiseEstimate, SphereSigmaWithinThirtyPercent)
 TEST (SDAUNoiseEstimate, CleanCloudReadsNearZero)
 {
   const auto cloud = noisySphere (10000, 1.0, 0.0, 3);
-  const pcl::sdau::SurfaceNoise e = pcl::sdau::estimateSurfaceNoise (*cloud);
+  const pcl::sdau::SurfaceNoise e = pcl::sdau::detail::estimateSurfaceNoise (*cloud);
   EXPECT_LT (e.level (), 0.0002);
   EXPECT_GT (e.spacing, 0.0);
 }
@@ -81,7 +81,7 @@ TEST (SDAUNoiseEstimate, BuiltShapesLightAndMediumNoise)
     for (const double level : {0.001, 0.0025, 0.005})
     {
       const auto shape = sdau_test::sampleUnion (parts, 10000, 1, level);
-      const pcl::sdau::SurfaceNoise e = pcl::sdau::estimateSurfaceNoise (*shape.cloud);
+      const pcl::sdau::SurfaceNoise e = pcl::sdau::detail::estimateSurfaceNoise (*shape.cloud);
       // sampleUnion's sigma is the level times the clean diagonal; the estimate divides by the
       // noisy one, a little larger: compare sigmas in the clean diagonal's unit.
       EXPECT_NEAR (e.level () / level, 1.0, 0.3) << level;
@@ -91,7 +91,7 @@ TEST (SDAUNoiseEstimate, BuiltShapesLightAndMediumNoise)
 TEST (SDAUNoiseEstimate, TooFewPointsGiveZero)
 {
   const auto cloud = noisySphere (20, 1.0, 0.01, 1);
-  const pcl::sdau::SurfaceNoise e = pcl::sdau::estimateSurfaceNoise (*cloud);
+  const pcl::sdau::SurfaceNoise e = pcl::sdau::detail::estimateSurfaceNoise (*cloud);
   EXPECT_EQ (e.sigma, 0.0);
   EXPECT_EQ (e.spacing, 0.0);
 }

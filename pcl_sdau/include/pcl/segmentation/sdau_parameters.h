@@ -20,8 +20,8 @@ namespace pcl
   * neighbour), so the defaults do not depend on the unit or the density. "Heavy noise" is a
   * median normal variation k_p above noise.heavy_noise_level; the heavy-noise rules of the
   * noise group act only then. The noise estimate (sigma and the noise-free spacing,
-  * sdau/noise_estimation.h) is made on every run; the projection and the adaptive scale that
-  * use it are off by default.
+  * sdau/detail/noise_estimation.h) is made on every run; the projection and the adaptive
+  * scale that use it are off by default.
   *
   * \code
   * pcl::SDAUParameters p;
@@ -131,7 +131,7 @@ struct SDAUParameters
     * heavy_noise_level) wide fits, limb boundaries by cross-section, tips at the noise floor. */
   struct Noise
   {
-    /// The noise estimate's neighbourhoods reach this many sigmas (sdau/noise_estimation.h).
+    /// The noise estimate's neighbourhoods reach this many sigmas (sdau/detail/noise_estimation.h).
     double estimate_reach = 4.0;
     /// The noise estimate takes this lower quantile of its fits' residuals (fits across
     /// creases or both sides of a thin part read high).

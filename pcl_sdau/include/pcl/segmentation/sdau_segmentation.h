@@ -52,7 +52,7 @@ namespace pcl
   *    touching through the noise) stay apart, and spurious tips and trapped markers are
   *    handled at the measured noise thickness (sdau/detail/heavy_noise.h);
   *  - the noise sigma and the noise-free spacing are estimated apart (getNoiseEstimate,
-  *    sdau/noise_estimation.h); denoising by projection (setProjectionRadius) and a
+  *    sdau/detail/noise_estimation.h); denoising by projection (setProjectionRadius) and a
   *    noise-adaptive fit scale (setAdaptiveNoiseScale) build on it, both off by default;
   *  - adjacent regions whose shared boundary is not concave are merged, and regions
   *    below a minimum size are folded into their neighbours (sdau/detail/region_merging.h).

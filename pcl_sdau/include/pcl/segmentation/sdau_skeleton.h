@@ -20,7 +20,7 @@ namespace pcl
 /** \brief Curve skeleton and semantic graph of a labelled point cloud (SDAU section 5).
   *
   * Works on any labelled cloud: the labels can come from pcl::SDAUSegmentation, another
-  * segmentation or ground truth. The stages, each a function in pcl/segmentation/sdau/:
+  * segmentation or ground truth. The stages, each a function in pcl/segmentation/sdau/detail/:
   *  1. centrality f(p) = sum of squared geodesic distances on the kNN graph, estimated from
   *     a seeded sample of sources; the core point O is its minimum (centrality.h);
   *  2. the initial skeleton: shortest paths from every critical marker to O (skeleton_paths.h);

@@ -5,6 +5,8 @@
 
 #include <pcl/segmentation/sdau/noise_estimation.h>
 
+#include <cstddef>
+
 namespace pcl
 {
 namespace sdau
