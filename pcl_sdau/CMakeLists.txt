@@ -38,7 +38,7 @@ if(OpenMP_CXX_FOUND)
   target_link_libraries(pcl_sdau PRIVATE OpenMP::OpenMP_CXX)
 endif()
 
-# The default kNN search (sdau::nearestNeighbours): nanoflann, header-only, used in one source
-# and not by any installed header (Debian: libnanoflann-dev).
+# The default kNN search (sdau::detail::nearestNeighbours): nanoflann, header-only, used in one
+# source and not by any installed header (Debian: libnanoflann-dev).
 find_path(NANOFLANN_INCLUDE_DIR nanoflann.hpp REQUIRED)
 target_include_directories(pcl_sdau PRIVATE ${NANOFLANN_INCLUDE_DIR})

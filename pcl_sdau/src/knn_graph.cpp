@@ -1,8 +1,8 @@
 /*
  * SPDX-License-Identifier: BSD-3-Clause
  */
-#include <pcl/segmentation/sdau/knn_graph.h>
-#include <pcl/segmentation/sdau/thread_count.h>
+#include <pcl/segmentation/sdau/impl/knn_graph.h>
+#include <pcl/segmentation/sdau/impl/thread_count.h>
 
 #include <nanoflann.hpp>
 
@@ -15,6 +15,8 @@
 namespace pcl
 {
 namespace sdau
+{
+namespace detail
 {
 namespace
 {
@@ -278,5 +280,6 @@ neighbourGraph (const NeighbourLists& knn, double spacing,
   return buildKnnGraph (knn.indices, knn.sqr_distances, max_distance, threads);
 }
 
+} // namespace detail
 } // namespace sdau
 } // namespace pcl

@@ -4,7 +4,7 @@
 #include <pcl/segmentation/sdau/detail/noise_estimation.h>
 
 #include <pcl/segmentation/sdau/detail/local_surface_fit.h>
-#include <pcl/segmentation/sdau/thread_count.h>
+#include <pcl/segmentation/sdau/impl/thread_count.h>
 
 #include <pcl/common/common.h>
 #include <pcl/search/kdtree.h>

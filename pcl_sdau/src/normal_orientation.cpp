@@ -2,7 +2,7 @@
  * SPDX-License-Identifier: BSD-3-Clause
  */
 #include <pcl/segmentation/sdau/detail/normal_orientation.h>
-#include <pcl/segmentation/sdau/thread_count.h>
+#include <pcl/segmentation/sdau/impl/thread_count.h>
 
 #include <pcl/decomp/union_find.h>
 

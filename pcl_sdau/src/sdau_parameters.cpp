@@ -3,7 +3,7 @@
  */
 #include <pcl/segmentation/sdau_parameters.h>
 #include <pcl/segmentation/sdau_skeleton_parameters.h>
-#include <pcl/segmentation/sdau/knn_graph.h>
+#include <pcl/segmentation/sdau/impl/knn_graph.h>
 
 #include <algorithm>
 #include <cmath>
@@ -21,7 +21,7 @@ int
 SDAUParameters::neighboursFor (std::size_t n) const
 {
   if (graph.neighbours > 0)
-    return sdau::clampedNeighbours (graph.neighbours, n, 7);
+    return sdau::detail::clampedNeighbours (graph.neighbours, n, 7);
   return std::clamp (static_cast<int> (std::lround (4.0 * std::log10 (static_cast<double> (n)))),
                      10, 30);
 }

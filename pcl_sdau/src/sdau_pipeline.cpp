@@ -1,7 +1,7 @@
 /*
  * SPDX-License-Identifier: BSD-3-Clause
  */
-#include <pcl/segmentation/sdau/sdau_pipeline.h>
+#include <pcl/segmentation/sdau/impl/sdau_pipeline.h>
 
 #include <pcl/segmentation/sdau/detail/heavy_noise.h>
 #include <pcl/segmentation/sdau/detail/marker_selection.h>
@@ -10,7 +10,8 @@
 #include <pcl/segmentation/sdau/detail/normal_orientation.h>
 #include <pcl/segmentation/sdau/detail/normal_variation.h>
 #include <pcl/segmentation/sdau/detail/region_merging.h>
-#include <pcl/segmentation/sdau/thread_count.h>
+#include <pcl/segmentation/sdau/detail/surface_fits.h>
+#include <pcl/segmentation/sdau/impl/thread_count.h>
 
 #include <pcl/console/print.h>
 
@@ -19,6 +20,8 @@
 namespace pcl
 {
 namespace sdau
+{
+namespace detail
 {
 namespace
 {
@@ -193,5 +196,6 @@ runPipeline (const PipelineInput& caller, const SDAUParameters& par, PipelineRes
   return true;
 }
 
+} // namespace detail
 } // namespace sdau
 } // namespace pcl

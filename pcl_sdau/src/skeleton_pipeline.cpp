@@ -1,7 +1,7 @@
 /*
  * SPDX-License-Identifier: BSD-3-Clause
  */
-#include <pcl/segmentation/sdau/skeleton_pipeline.h>
+#include <pcl/segmentation/sdau/impl/skeleton_pipeline.h>
 
 #include <pcl/decomp/dijkstra.h>
 #include <pcl/segmentation/sdau/detail/centrality.h>
@@ -28,6 +28,8 @@
 namespace pcl
 {
 namespace sdau
+{
+namespace detail
 {
 namespace
 {
@@ -267,5 +269,6 @@ runSkeletonPipeline (const SkeletonInput& in, const pcl::decomp::CsrGraph& graph
   return true;
 }
 
+} // namespace detail
 } // namespace sdau
 } // namespace pcl

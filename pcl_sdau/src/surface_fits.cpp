@@ -1,7 +1,7 @@
 /*
  * SPDX-License-Identifier: BSD-3-Clause
  */
-#include <pcl/segmentation/sdau/surface_fits.h>
+#include <pcl/segmentation/sdau/detail/surface_fits.h>
 
 #include <pcl/features/cubic_curvature_estimation.h>
 #include <pcl/features/normal_3d.h>
@@ -11,6 +11,8 @@
 namespace pcl
 {
 namespace sdau
+{
+namespace detail
 {
 
 void
@@ -65,5 +67,6 @@ fitCurvatures (const pcl::PointCloud<pcl::PointXYZ>& points,
   }
 }
 
+} // namespace detail
 } // namespace sdau
 } // namespace pcl

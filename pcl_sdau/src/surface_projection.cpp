@@ -3,7 +3,7 @@
  */
 #include <pcl/segmentation/sdau/detail/surface_projection.h>
 #include <pcl/segmentation/sdau/detail/local_surface_fit.h>
-#include <pcl/segmentation/sdau/thread_count.h>
+#include <pcl/segmentation/sdau/impl/thread_count.h>
 
 #include <pcl/search/kdtree.h>
 

@@ -9,7 +9,7 @@
 
 #include <pcl/decomp/dijkstra.h>
 #include <pcl/segmentation/sdau/detail/centrality.h>
-#include <pcl/segmentation/sdau/knn_graph.h>
+#include <pcl/segmentation/sdau/impl/knn_graph.h>
 #include <pcl/segmentation/sdau/detail/skeleton_simplification.h>
 #include <pcl/segmentation/sdau/detail/skeleton_smoothing.h>
 #include <pcl/segmentation/sdau_skeleton.h>
@@ -323,7 +323,7 @@ TEST (SDAUSkeleton, CentralitySamplingErrorIsSmall)
   std::vector<std::vector<float>> d2 (c.cloud->size ());
   for (std::size_t i = 0; i < c.cloud->size (); ++i)
     tree.nearestKSearch ((*c.cloud)[i], 11, nn[i], d2[i]);
-  const auto graph = pcl::sdau::buildKnnGraph (nn, d2, 0.0);
+  const auto graph = pcl::sdau::detail::buildKnnGraph (nn, d2, 0.0);
   const auto exact = pcl::sdau::detail::estimateCentrality (graph, 0, 0);
   const auto exact_core = pcl::sdau::detail::findCorePoint (graph, exact);
   double worst = 0.0, mean = 0.0;
@@ -388,7 +388,7 @@ TEST (SDAUSkeleton, CoarseGraphCellsPartitionTheGraph)
   std::vector<std::vector<float>> d2 (c.cloud->size ());
   for (std::size_t i = 0; i < c.cloud->size (); ++i)
     tree.nearestKSearch ((*c.cloud)[i], 11, nn[i], d2[i]);
-  const auto graph = pcl::sdau::buildKnnGraph (nn, d2, 0.0);
+  const auto graph = pcl::sdau::detail::buildKnnGraph (nn, d2, 0.0);
   const auto coarse = pcl::sdau::detail::coarsenGraph (graph, 10); // arcs through the cells
   ASSERT_EQ (coarse.seeds.size (), 150u);
   ASSERT_EQ (coarse.graph.numNodes (), 150u);

@@ -9,7 +9,7 @@
 #include <pcl/segmentation/sdau/detail/critical_markers.h>
 #include <pcl/segmentation/sdau/detail/geodesic_extremities.h>
 #include <pcl/segmentation/sdau/detail/heavy_noise.h>
-#include <pcl/segmentation/sdau/knn_graph.h>
+#include <pcl/segmentation/sdau/impl/knn_graph.h>
 #include <pcl/segmentation/sdau/detail/limb_boundaries.h>
 #include <pcl/segmentation/sdau/detail/minima_rule_growing.h>
 #include <pcl/segmentation/sdau/detail/normal_orientation.h>

@@ -6,8 +6,11 @@
 #include <pcl/decomp/csr_graph.h>
 #include <pcl/decomp/progress.h>
 #include <pcl/segmentation/sdau_parameters.h>
-#include <pcl/segmentation/sdau/sdau_pipeline.h>
-#include <pcl/segmentation/sdau/work_points.h>
+#include <pcl/segmentation/sdau/impl/sdau_pipeline.h>
+#include <pcl/segmentation/sdau/impl/work_points.h>
+#include <pcl/segmentation/sdau/knn_graph.h>
+#include <pcl/segmentation/sdau/noise_estimation.h>
+#include <pcl/segmentation/sdau/timings.h>
 #include <pcl/pcl_base.h>
 #include <pcl/point_types.h>
 #include <pcl/search/search.h>
@@ -103,9 +106,9 @@ public:
   getParameters () const { return parameters_; }
 
   /** \brief Search method for the kNN graph. Without one (the default, or after a null
-    * pointer) the class searches its work points itself (sdau::nearestNeighbours: exact, ties
-    * by index, several times faster than a pcl::search::KdTree, whose ties may be ordered
-    * otherwise). */
+    * pointer) the class searches its work points itself (sdau::detail::nearestNeighbours:
+    * exact, ties by index, several times faster than a pcl::search::KdTree, whose ties may be
+    * ordered otherwise). */
   void
   setSearchMethod (const KdTreePtr& search) { search_ = search; }
 
@@ -533,7 +536,7 @@ public:
   {
     if (work_graph_.numNodes () > 0)
     {
-      graph_ = sdau::renumberGraph (work_graph_, work_position_);
+      graph_ = sdau::detail::renumberGraph (work_graph_, work_position_);
       work_graph_ = pcl::decomp::CsrGraph ();
       work_position_.clear ();
     }
@@ -575,18 +578,19 @@ protected:
   coloredCloud () const;
 
   /** \brief The k nearest processed neighbours of every work point (points: their
-    * positions), by the search method or, without one, sdau::nearestNeighbours. */
+    * positions), by the search method or, without one, sdau::detail::nearestNeighbours. */
   void
-  findNeighbours (const sdau::WorkPoints& work, const pcl::PointCloud<pcl::PointXYZ>& points,
-                  sdau::NeighbourLists& knn);
+  findNeighbours (const sdau::detail::WorkPoints& work,
+                  const pcl::PointCloud<pcl::PointXYZ>& points,
+                  sdau::detail::NeighbourLists& knn);
 
   /** \brief The pipeline's results, mapped back from the work points (res is emptied). */
   void
-  storeResults (const sdau::WorkPoints& work, sdau::PipelineResults& res);
+  storeResults (const sdau::detail::WorkPoints& work, sdau::detail::PipelineResults& res);
 
   /** \brief The labels per input point and the parts, numbered by their first point. */
   void
-  assembleParts (const sdau::WorkPoints& work, const std::vector<int>& work_labels,
+  assembleParts (const sdau::detail::WorkPoints& work, const std::vector<int>& work_labels,
                  std::vector<pcl::PointIndices>& parts);
 
 private:

@@ -5,9 +5,13 @@
 
 #include <pcl/decomp/csr_graph.h>
 #include <pcl/segmentation/sdau_skeleton_parameters.h>
-#include <pcl/segmentation/sdau/knn_graph.h>
-#include <pcl/segmentation/sdau/skeleton_pipeline.h>
-#include <pcl/segmentation/sdau/work_points.h>
+#include <pcl/segmentation/sdau/impl/knn_graph.h>
+#include <pcl/segmentation/sdau/impl/skeleton_pipeline.h>
+#include <pcl/segmentation/sdau/impl/work_points.h>
+#include <pcl/segmentation/sdau/reeb_loops.h>
+#include <pcl/segmentation/sdau/semantic_graph.h>
+#include <pcl/segmentation/sdau/skeleton.h>
+#include <pcl/segmentation/sdau/timings.h>
 #include <pcl/pcl_base.h>
 #include <pcl/point_types.h>
 #include <pcl/search/search.h>
@@ -98,7 +102,7 @@ public:
   }
 
   /** \brief Search method for the kNN graph. Without one (the default) the class searches its
-    * work points itself (sdau::nearestNeighbours: exact, ties by index). */
+    * work points itself (sdau::detail::nearestNeighbours: exact, ties by index). */
   void
   setSearchMethod (const KdTreePtr& search) { search_ = search; }
 
@@ -365,17 +369,18 @@ protected:
   checkInput () const;
 
   /** \brief The given kNN graph, or one from the search method (without one:
-    * sdau::nearestNeighbours of the work points), and its spacing. */
+    * sdau::detail::nearestNeighbours of the work points), and its spacing. */
   bool
-  makeGraph (const sdau::WorkPoints& work, const pcl::PointCloud<pcl::PointXYZ>& points);
+  makeGraph (const sdau::detail::WorkPoints& work, const pcl::PointCloud<pcl::PointXYZ>& points);
 
   /** \brief The k nearest processed neighbours of every work point by the search method. */
   void
-  searchNeighbours (const sdau::WorkPoints& work, int k, sdau::NeighbourLists& knn);
+  searchNeighbours (const sdau::detail::WorkPoints& work, int k,
+                    sdau::detail::NeighbourLists& knn);
 
   /** \brief The labels, spacing and given normals of the work points. */
   void
-  gatherInput (const sdau::WorkPoints& work, sdau::SkeletonInput& in) const;
+  gatherInput (const sdau::detail::WorkPoints& work, sdau::detail::SkeletonInput& in) const;
 
   /** \brief Point references of the results back to the input cloud. */
   void
@@ -401,7 +406,7 @@ private:
   KdTreePtr search_;
   SDAUSkeletonParameters parameters_;
 
-  pcl::sdau::SkeletonResults res_;
+  pcl::sdau::detail::SkeletonResults res_;
   pcl::decomp::CsrGraph graph_;
   double spacing_ = 0.0;
   pcl::Indices processed_, markers_, centrality_sources_;

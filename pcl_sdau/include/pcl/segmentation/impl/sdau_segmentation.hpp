@@ -6,9 +6,9 @@
 #include <pcl/segmentation/sdau_segmentation.h>
 #include <pcl/decomp/label_compaction.h>
 #include <pcl/decomp/part_colors.h>
-#include <pcl/segmentation/sdau/knn_graph.h>
-#include <pcl/segmentation/sdau/thread_count.h>
-#include <pcl/segmentation/sdau/work_points.h>
+#include <pcl/segmentation/sdau/impl/knn_graph.h>
+#include <pcl/segmentation/sdau/impl/thread_count.h>
+#include <pcl/segmentation/sdau/impl/work_points.h>
 
 #include <pcl/console/print.h>
 #include <pcl/common/point_tests.h>
@@ -22,6 +22,8 @@ namespace pcl
 {
 namespace sdau
 {
+namespace detail
+{
 /** \brief Wall-clock milliseconds since start. */
 inline double
 millisecondsSince (std::chrono::steady_clock::time_point start)
@@ -29,6 +31,7 @@ millisecondsSince (std::chrono::steady_clock::time_point start)
   return std::chrono::duration<double, std::milli> (std::chrono::steady_clock::now () - start)
       .count ();
 }
+} // namespace detail
 } // namespace sdau
 } // namespace pcl
 
@@ -111,30 +114,32 @@ pcl::SDAUSegmentation<PointT>::segmentInput (std::vector<pcl::PointIndices>& par
   // The work points are in Morton order: the kNN graph, the Dijkstra runs, the orientation
   // tree and the growth then walk memory in step with space. Every result is mapped back;
   // the steps whose result depends on a scan order get the original one.
-  sdau::WorkPoints work;
-  sdau::PipelineInput in;
-  if (!checkInput () || !sdau::makeWorkPoints (*input_, *indices_, true, where, work, in.points))
+  sdau::detail::WorkPoints work;
+  sdau::detail::PipelineInput in;
+  if (!checkInput () ||
+      !sdau::detail::makeWorkPoints (*input_, *indices_, true, where, work, in.points))
     return false;
   progress_.report ("neighbours", 0.0);
   findNeighbours (work, in.points, in.neighbours);
-  const double knn_ms = sdau::millisecondsSince (start);
-  if (!sdau::toWork (work, user_markers_, where, in.markers))
+  const double knn_ms = sdau::detail::millisecondsSince (start);
+  if (!sdau::detail::toWork (work, user_markers_, where, in.markers))
     return false;
   if (input_normals_)
-    sdau::gatherWork (work, *input_normals_, in.normals);
-  else if (pcl::traits::has_normal_v<PointT> && !sdau::gatherPointNormals (work, *input_, in.normals))
+    sdau::detail::gatherWork (work, *input_normals_, in.normals);
+  else if (pcl::traits::has_normal_v<PointT> &&
+           !sdau::detail::gatherPointNormals (work, *input_, in.normals))
     PCL_WARN ("%s the points' normals are not all finite and non-zero: they are estimated\n", where);
   in.scan_order.resize (work.position.size ());
   for (std::size_t w = 0; w < work.position.size (); ++w)
     in.scan_order[work.position[w]] = static_cast<pcl::index_t> (w);
 
-  sdau::PipelineResults res;
-  if (!sdau::runPipeline (in, parameters_, res, progress_))
+  sdau::detail::PipelineResults res;
+  if (!sdau::detail::runPipeline (in, parameters_, res, progress_))
     return false;
-  in = sdau::PipelineInput (); // the neighbour lists go before the graph is copied
+  in = sdau::detail::PipelineInput (); // the neighbour lists go before the graph is copied
   storeResults (work, res);
   timings_.knn += knn_ms;
-  timings_.total = sdau::millisecondsSince (start);
+  timings_.total = sdau::detail::millisecondsSince (start);
   assembleParts (work, res.labels, parts);
   progress_.report ("done", 1.0);
   return true;
@@ -151,7 +156,7 @@ pcl::SDAUSegmentation<PointT>::checkInput () const
     PCL_ERROR ("%s the input has no points\n", where);
     return false;
   }
-  if (!sdau::checkIndices (*input_, *indices_, where))
+  if (!sdau::detail::checkIndices (*input_, *indices_, where))
     return false;
   if (input_normals_ && input_normals_->size () != input_->size ())
   {
@@ -180,16 +185,16 @@ pcl::SDAUSegmentation<PointT>::checkInput () const
 
 template <typename PointT>
 void
-pcl::SDAUSegmentation<PointT>::findNeighbours (const sdau::WorkPoints& work,
+pcl::SDAUSegmentation<PointT>::findNeighbours (const sdau::detail::WorkPoints& work,
                                                const pcl::PointCloud<pcl::PointXYZ>& points,
-                                               sdau::NeighbourLists& knn)
+                                               sdau::detail::NeighbourLists& knn)
 {
   const std::size_t n = work.input.size ();
   const int k = parameters_.neighboursFor (n);
-  const unsigned int threads = sdau::threadCount (parameters_.run.threads);
+  const unsigned int threads = sdau::detail::threadCount (parameters_.run.threads);
   if (!search_)
   {
-    sdau::nearestNeighbours (points, k + 1, threads, knn);
+    sdau::detail::nearestNeighbours (points, k + 1, threads, knn);
     return;
   }
   search_->setInputCloud (input_, indices_);
@@ -232,8 +237,8 @@ pcl::SDAUSegmentation<PointT>::findNeighbours (const sdau::WorkPoints& work,
 
 template <typename PointT>
 void
-pcl::SDAUSegmentation<PointT>::storeResults (const sdau::WorkPoints& work,
-                                             sdau::PipelineResults& res)
+pcl::SDAUSegmentation<PointT>::storeResults (const sdau::detail::WorkPoints& work,
+                                             sdau::detail::PipelineResults& res)
 {
   processed_ = *indices_;
   // The lists were built sorted by work index; contour and hull are sets (sorted again by
@@ -252,7 +257,7 @@ pcl::SDAUSegmentation<PointT>::storeResults (const sdau::WorkPoints& work,
   hull_ = toInput (res.hull, true);
   // Per-point arrays back to the order of the processed indices.
   const std::size_t n = work.position.size ();
-  const sdau::SurfaceEstimate& surface = res.surface;
+  const sdau::detail::SurfaceEstimate& surface = res.surface;
   normals_.resize (n);
   curvatures_.resize (n);
   variation_.resize (surface.variation.size () == n ? n : 0);
@@ -267,7 +272,7 @@ pcl::SDAUSegmentation<PointT>::storeResults (const sdau::WorkPoints& work,
     if (!variation_variance_.empty ())
       variation_variance_[p] = surface.variation_variance[w];
   }
-  res.surface = sdau::SurfaceEstimate ();
+  res.surface = sdau::detail::SurfaceEstimate ();
   work_graph_ = std::move (res.graph);
   work_position_ = work.position;
   res.graph = pcl::decomp::CsrGraph ();
@@ -282,7 +287,7 @@ pcl::SDAUSegmentation<PointT>::storeResults (const sdau::WorkPoints& work,
 
 template <typename PointT>
 void
-pcl::SDAUSegmentation<PointT>::assembleParts (const sdau::WorkPoints& work,
+pcl::SDAUSegmentation<PointT>::assembleParts (const sdau::detail::WorkPoints& work,
                                               const std::vector<int>& work_labels,
                                               std::vector<pcl::PointIndices>& parts)
 {

@@ -4,8 +4,8 @@
 #pragma once
 
 #include <pcl/segmentation/sdau_skeleton.h>
-#include <pcl/segmentation/sdau/knn_graph.h>
-#include <pcl/segmentation/sdau/work_points.h>
+#include <pcl/segmentation/sdau/impl/knn_graph.h>
+#include <pcl/segmentation/sdau/impl/work_points.h>
 
 #include <pcl/common/point_tests.h>
 #include <pcl/console/print.h>
@@ -19,7 +19,7 @@ template <typename PointT>
 void
 pcl::SDAUSkeletonExtraction<PointT>::clearResults ()
 {
-  res_ = pcl::sdau::SkeletonResults ();
+  res_ = pcl::sdau::detail::SkeletonResults ();
   graph_ = pcl::decomp::CsrGraph ();
   spacing_ = 0.0;
   processed_.clear ();
@@ -65,7 +65,7 @@ pcl::SDAUSkeletonExtraction<PointT>::checkInput () const
   }
   // A k beyond the locality limit or the n - 1 neighbours the points have is clamped as in
   // SDAUSegmentation; fewer points than the smallest k (4) + 1 are refused.
-  const int k = sdau::clampedNeighbours (parameters_.graph.neighbours, n, 5);
+  const int k = sdau::detail::clampedNeighbours (parameters_.graph.neighbours, n, 5);
   if (k != parameters_.graph.neighbours)
     PCL_WARN ("%s %d neighbours asked for; %zu points and the limit of %d give k = %d\n", where,
               parameters_.graph.neighbours, n, sdau::kMaxNeighbours, k);
@@ -74,7 +74,7 @@ pcl::SDAUSkeletonExtraction<PointT>::checkInput () const
     PCL_ERROR ("%s %zu points, fewer than k + 1 = %d\n", where, n, k + 1);
     return false;
   }
-  return sdau::checkIndices (*input_, *indices_, where);
+  return sdau::detail::checkIndices (*input_, *indices_, where);
 }
 
 template <typename PointT>
@@ -98,11 +98,12 @@ pcl::SDAUSkeletonExtraction<PointT>::compute ()
     deinitCompute ();
     return false;
   };
-  sdau::WorkPoints work;
+  sdau::detail::WorkPoints work;
   pcl::PointCloud<pcl::PointXYZ>::Ptr points (new pcl::PointCloud<pcl::PointXYZ>);
-  sdau::SkeletonInput in;
-  if (!checkInput () || !sdau::makeWorkPoints (*input_, *indices_, false, where, work, *points) ||
-      !sdau::toWork (work, user_markers_, where, in.markers))
+  sdau::detail::SkeletonInput in;
+  if (!checkInput () ||
+      !sdau::detail::makeWorkPoints (*input_, *indices_, false, where, work, *points) ||
+      !sdau::detail::toWork (work, user_markers_, where, in.markers))
     return fail ();
   const auto start = std::chrono::steady_clock::now ();
   const std::clock_t start_cpu = std::clock ();
@@ -113,7 +114,7 @@ pcl::SDAUSkeletonExtraction<PointT>::compute ()
   const double knn_cpu_ms = 1000.0 * static_cast<double> (std::clock () - start_cpu) / CLOCKS_PER_SEC;
   in.points = points;
   gatherInput (work, in);
-  if (!sdau::runSkeletonPipeline (in, graph_, parameters_, res_))
+  if (!sdau::detail::runSkeletonPipeline (in, graph_, parameters_, res_))
     return fail ();
   res_.timings.knn = knn_ms;
   res_.timings.total += knn_ms;
@@ -127,7 +128,7 @@ pcl::SDAUSkeletonExtraction<PointT>::compute ()
 
 template <typename PointT>
 bool
-pcl::SDAUSkeletonExtraction<PointT>::makeGraph (const sdau::WorkPoints& work,
+pcl::SDAUSkeletonExtraction<PointT>::makeGraph (const sdau::detail::WorkPoints& work,
                                                 const pcl::PointCloud<pcl::PointXYZ>& points)
 {
   const char* where = "[pcl::SDAUSkeletonExtraction::compute]";
@@ -144,29 +145,29 @@ pcl::SDAUSkeletonExtraction<PointT>::makeGraph (const sdau::WorkPoints& work,
     spacing_ = input_spacing_;
     return true;
   }
-  const int k = sdau::clampedNeighbours (parameters_.graph.neighbours, n, 5);
-  sdau::NeighbourLists knn;
+  const int k = sdau::detail::clampedNeighbours (parameters_.graph.neighbours, n, 5);
+  sdau::detail::NeighbourLists knn;
   if (!search_)
-    sdau::nearestNeighbours (points, k + 1, 1, knn);
+    sdau::detail::nearestNeighbours (points, k + 1, 1, knn);
   else
     searchNeighbours (work, k, knn);
-  spacing_ = sdau::meanSpacing (knn.indices, knn.sqr_distances);
+  spacing_ = sdau::detail::meanSpacing (knn.indices, knn.sqr_distances);
   if (!(spacing_ > 0.0))
   {
     PCL_ERROR ("%s all points coincide: no point spacing\n", where);
     return false;
   }
   // As in SDAUSegmentation: long arcs would join parts that only nearly touch.
-  graph_ = sdau::buildKnnGraph (knn.indices, knn.sqr_distances,
-                                parameters_.graph.neighbour_radius_factor *
-                                    sdau::medianNeighbourhoodRadius (knn.sqr_distances));
+  const double max_distance = parameters_.graph.neighbour_radius_factor *
+                              sdau::detail::medianNeighbourhoodRadius (knn.sqr_distances);
+  graph_ = sdau::detail::buildKnnGraph (knn.indices, knn.sqr_distances, max_distance);
   return true;
 }
 
 template <typename PointT>
 void
-pcl::SDAUSkeletonExtraction<PointT>::searchNeighbours (const sdau::WorkPoints& work, int k,
-                                                       sdau::NeighbourLists& knn)
+pcl::SDAUSkeletonExtraction<PointT>::searchNeighbours (const sdau::detail::WorkPoints& work,
+                                                       int k, sdau::detail::NeighbourLists& knn)
 {
   search_->setInputCloud (input_, indices_);
   const std::size_t n = work.input.size ();
@@ -191,16 +192,17 @@ pcl::SDAUSkeletonExtraction<PointT>::searchNeighbours (const sdau::WorkPoints& w
 
 template <typename PointT>
 void
-pcl::SDAUSkeletonExtraction<PointT>::gatherInput (const sdau::WorkPoints& work,
-                                                  sdau::SkeletonInput& in) const
+pcl::SDAUSkeletonExtraction<PointT>::gatherInput (const sdau::detail::WorkPoints& work,
+                                                  sdau::detail::SkeletonInput& in) const
 {
   in.spacing = spacing_;
   in.labels.resize (work.input.size ());
   for (std::size_t w = 0; w < work.input.size (); ++w)
     in.labels[w] = labels_[work.input[w]];
   if (input_normals_)
-    sdau::gatherWork (work, *input_normals_, in.normals);
-  else if (pcl::traits::has_normal_v<PointT> && !sdau::gatherPointNormals (work, *input_, in.normals))
+    sdau::detail::gatherWork (work, *input_normals_, in.normals);
+  else if (pcl::traits::has_normal_v<PointT> &&
+           !sdau::detail::gatherPointNormals (work, *input_, in.normals))
     PCL_WARN ("[pcl::SDAUSkeletonExtraction::compute] the points' normals are not all finite and "
               "non-zero: they are estimated\n");
 }

@@ -5,7 +5,7 @@
 
 #include <pcl/decomp/csr_graph.h>
 #include <pcl/segmentation/sdau/detail/heavy_noise.h>
-#include <pcl/segmentation/sdau/surface_fits.h>
+#include <pcl/segmentation/sdau/impl/surface_estimate.h>
 #include <pcl/segmentation/sdau_parameters.h>
 #include <pcl/types.h>
 

@@ -4,7 +4,7 @@
 #pragma once
 
 #include <pcl/segmentation/sdau/noise_estimation.h>
-#include <pcl/segmentation/sdau/sdau_pipeline.h>
+#include <pcl/segmentation/sdau/impl/sdau_pipeline.h>
 #include <pcl/segmentation/sdau_parameters.h>
 
 namespace pcl

@@ -1,6 +1,7 @@
 /*
  * SPDX-License-Identifier: BSD-3-Clause
  */
+// Internal: used by the SDAU class templates, no stability promise (namespace pcl::sdau::detail).
 #pragma once
 
 #ifdef _OPENMP
@@ -10,6 +11,8 @@
 namespace pcl
 {
 namespace sdau
+{
+namespace detail
 {
 
 /** \brief The number of threads a step uses for a requested count, as in PCL's OMP classes:
@@ -25,5 +28,6 @@ threadCount (unsigned int requested)
 #endif
 }
 
+} // namespace detail
 } // namespace sdau
 } // namespace pcl

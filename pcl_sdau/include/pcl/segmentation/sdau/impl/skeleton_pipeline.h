@@ -1,6 +1,7 @@
 /*
  * SPDX-License-Identifier: BSD-3-Clause
  */
+// Internal: used by the SDAU class templates, no stability promise (namespace pcl::sdau::detail).
 #pragma once
 
 #include <pcl/decomp/csr_graph.h>
@@ -8,6 +9,7 @@
 #include <pcl/segmentation/sdau/reeb_loops.h>
 #include <pcl/segmentation/sdau/semantic_graph.h>
 #include <pcl/segmentation/sdau/skeleton.h>
+#include <pcl/segmentation/sdau/timings.h>
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
 
@@ -15,24 +17,9 @@
 
 namespace pcl
 {
-/** \brief Time spent in each stage of SDAUSkeletonExtraction::compute, in milliseconds (wall
-  * clock, or processor time of the process for SDAUSkeletonExtraction::getCpuTimings ()). */
-struct SDAUSkeletonTimings
-{
-  double knn = 0.0;          ///< kNN search and graph (0 when a graph was given)
-  double normals = 0.0;      ///< normal estimation and orientation (0 when given)
-  double markers = 0.0;      ///< geodesic extremities (0 when markers were given)
-  double centrality = 0.0;   ///< sampled centrality and the core point
-  double paths = 0.0;        ///< Dijkstra from O and the path tree
-  double contraction = 0.0;  ///< repulsive-force contraction (with its k-d tree)
-  double smoothing = 0.0;
-  double simplification = 0.0;
-  double loops = 0.0;        ///< Reeb-graph loops
-  double graph = 0.0;        ///< semantic graph
-  double total = 0.0;
-};
-
 namespace sdau
+{
+namespace detail
 {
 
 /** \brief Everything the skeleton pipeline computes, indexed by point (graph node). */
@@ -75,5 +62,6 @@ bool
 runSkeletonPipeline (const SkeletonInput& input, const pcl::decomp::CsrGraph& graph,
                      const SDAUSkeletonParameters& parameters, SkeletonResults& results);
 
+} // namespace detail
 } // namespace sdau
 } // namespace pcl

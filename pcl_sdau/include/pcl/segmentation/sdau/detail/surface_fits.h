@@ -13,15 +13,8 @@ namespace pcl
 {
 namespace sdau
 {
-
-/** \brief What SDAU steps 2 to 4 estimate, one entry per point. */
-struct SurfaceEstimate
+namespace detail
 {
-  pcl::PointCloud<pcl::Normal> normals;                 ///< oriented unit normals
-  pcl::PointCloud<pcl::PrincipalCurvatures> curvatures; ///< principal curvatures (cubic fit)
-  std::vector<float> variation;                         ///< normal variation k_p
-  std::vector<float> variation_variance;                ///< V_kp
-};
 
 /** \brief Normals by principal component analysis of each neighbourhood (SDAU step 2): what
   * pcl::NormalEstimation::computePointNormal does, with the covariance local to each point so
@@ -49,5 +42,6 @@ fitCurvatures (const pcl::PointCloud<pcl::PointXYZ>& points,
                const std::vector<pcl::Indices>& neighbourhoods, unsigned int threads,
                pcl::PointCloud<pcl::PrincipalCurvatures>& curvatures);
 
+} // namespace detail
 } // namespace sdau
 } // namespace pcl

@@ -1,9 +1,10 @@
 /*
  * SPDX-License-Identifier: BSD-3-Clause
  */
+// Internal: used by the SDAU class templates, no stability promise (namespace pcl::sdau::detail).
 #pragma once
 
-#include <pcl/segmentation/sdau/spatial_order.h>
+#include <pcl/segmentation/sdau/impl/spatial_order.h>
 
 #include <pcl/common/point_tests.h>
 #include <pcl/console/print.h>
@@ -16,6 +17,8 @@
 namespace pcl
 {
 namespace sdau
+{
+namespace detail
 {
 
 /** \brief How the processed points of a PCLBase input are laid out as the dense work points
@@ -180,5 +183,6 @@ gatherPointNormals (const WorkPoints& work, const pcl::PointCloud<PointT>& cloud
   return false;
 }
 
+} // namespace detail
 } // namespace sdau
 } // namespace pcl

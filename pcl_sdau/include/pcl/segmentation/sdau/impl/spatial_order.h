@@ -1,6 +1,7 @@
 /*
  * SPDX-License-Identifier: BSD-3-Clause
  */
+// Internal: used by the SDAU class templates, no stability promise (namespace pcl::sdau::detail).
 #pragma once
 
 #include <pcl/point_cloud.h>
@@ -14,6 +15,8 @@
 namespace pcl
 {
 namespace sdau
+{
+namespace detail
 {
 
 /** \brief The points' indices along a Morton (Z-order) curve over their bounding box.
@@ -68,5 +71,6 @@ spatialOrder (const pcl::PointCloud<PointT>& points, const pcl::Indices* indices
   return order;
 }
 
+} // namespace detail
 } // namespace sdau
 } // namespace pcl

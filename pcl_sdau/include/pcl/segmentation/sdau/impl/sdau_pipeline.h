@@ -1,13 +1,15 @@
 /*
  * SPDX-License-Identifier: BSD-3-Clause
  */
+// Internal: used by the SDAU class templates, no stability promise (namespace pcl::sdau::detail).
 #pragma once
 
 #include <pcl/decomp/progress.h>
 #include <pcl/decomp/csr_graph.h>
-#include <pcl/segmentation/sdau/knn_graph.h>
+#include <pcl/segmentation/sdau/impl/knn_graph.h>
+#include <pcl/segmentation/sdau/impl/surface_estimate.h>
 #include <pcl/segmentation/sdau/noise_estimation.h>
-#include <pcl/segmentation/sdau/surface_fits.h>
+#include <pcl/segmentation/sdau/timings.h>
 #include <pcl/segmentation/sdau_parameters.h>
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
@@ -16,24 +18,9 @@
 
 namespace pcl
 {
-/** \brief Time spent in each stage of the last segment () call, in milliseconds (the stages
-  * of the paper's Table 1 plus the ones this implementation adds). */
-struct SDAUStageTimings
-{
-  double noise = 0.0;      ///< noise estimate and, when on, the projection of the points
-  double knn = 0.0;        ///< kNN search and graph
-  double normals = 0.0;    ///< normal estimation and orientation
-  double curvature = 0.0;  ///< cubic-fit curvature and normal variation
-  double contour = 0.0;    ///< projection and contour points
-  double hull = 0.0;       ///< convex hull of the contour points
-  double clustering = 0.0; ///< clustering of hull points into markers
-  double markers = 0.0;    ///< geodesic extremity markers (beyond the paper)
-  double growing = 0.0;    ///< region growing
-  double merging = 0.0;    ///< boundary and small-region merging (beyond the paper)
-  double total = 0.0;
-};
-
 namespace sdau
+{
+namespace detail
 {
 
 /** \brief What the pipeline starts from: finite points with their kNN lists. */
@@ -82,5 +69,6 @@ bool
 runPipeline (const PipelineInput& input, const SDAUParameters& parameters,
              PipelineResults& results, pcl::decomp::detail::ProgressReporter& progress);
 
+} // namespace detail
 } // namespace sdau
 } // namespace pcl
