@@ -22,7 +22,7 @@ target_include_directories(cloud_peers PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(cloud_peers PUBLIC pcl_decomp_common pcl_segmentation pcl_features pcl_search pcl_kdtree pcl_octree pcl_common)
 target_compile_options(cloud_peers PRIVATE -Wall -Wextra)
 shape_decomp_app(cloud_peer_segment SOURCES cloud_peer_segment.cpp cloud_file.cpp cloud_output.cpp
-  DEPENDS tool_support cloud_peers pcl_decomp_common pcl_io pcl_common)
+  DEPENDS tool_support cloud_peers pcl_decomp_common pcl_common)
 
 # Benchmark evaluation (issue 3): PSB measures per category and overall.
 shape_decomp_app(mesh_seg_eval SOURCES mesh_seg_eval.cpp seg_eval_report.cpp
@@ -42,7 +42,7 @@ endif()
 
 # SDAU point-cloud decomposition (issue 7).
 shape_decomp_app(pcl_sdau_segment SOURCES pcl_sdau_segment.cpp cloud_file.cpp cloud_output.cpp
-  DEPENDS shape_decomp_batch tool_support pcl_sdau pcl_decomp_common pcl_io pcl_common)
+  DEPENDS shape_decomp_batch tool_support pcl_sdau pcl_decomp_common pcl_common)
 
 # Control skeletons from the fuzzy-cut hierarchy, skinning and posing (issue 6).
 shape_decomp_app(mesh_control_skeleton SOURCES mesh_control_skeleton.cpp
@@ -50,7 +50,7 @@ shape_decomp_app(mesh_control_skeleton SOURCES mesh_control_skeleton.cpp
 
 # Skeleton and semantic graph of a labelled cloud (issue 8).
 shape_decomp_app(pcl_sdau_skeleton SOURCES pcl_sdau_skeleton.cpp skeleton_outputs.cpp cloud_file.cpp
-  DEPENDS tool_support pcl_sdau pcl_decomp_common pcl_io pcl_common)
+  DEPENDS tool_support pcl_sdau pcl_decomp_common pcl_common)
 if(TARGET pcl_sdau_segment) # --skeleton PREFIX (issue 8)
   target_sources(pcl_sdau_segment PRIVATE sdau_segment_skeleton.cpp skeleton_outputs.cpp)
 endif()

@@ -3,11 +3,10 @@
  */
 #include "cloud_file.h"
 
-#include <pcl/decomp/pcd_check.h>
+#include <pcl/decomp/pcd_reader.h>
 #include <pcl/decomp/ply_reader.h>
 #include <pcl/decomp/point_cloud2_fields.h>
 #include <pcl/decomp/read_guard.h>
-#include <pcl/io/pcd_io.h>
 
 #include <algorithm>
 #include <cctype>
@@ -182,19 +181,6 @@ readPlyBlob (std::istream& in, const std::string& name, pcl::PCLPointCloud2& blo
     return false;
   return plyToBlob (ply, name, blob, error);
 }
-
-bool
-readPcdBlob (const std::string& path, pcl::PCLPointCloud2& blob, std::string& error)
-{
-  if (!pcl::decomp::checkPcdFile (path, error))
-    return false;
-  if (pcl::io::loadPCDFile (path, blob) < 0)
-  {
-    error = path + ": PCL's PCD reader failed (see above)";
-    return false;
-  }
-  return true;
-}
 } // namespace
 
 bool
@@ -209,7 +195,7 @@ readCloudBlob (const std::string& path, pcl::PCLPointCloud2& blob, std::string& 
   else if (std::filesystem::is_directory (path, ec))
     why = path + ": is a folder, not a cloud file";
   else if (ext == ".pcd")
-    ok = readPcdBlob (path, blob, why);
+    ok = pcl::decomp::readPcdFile (path, blob, why);
   else
   {
     std::ifstream in (path, std::ios::binary);

@@ -33,8 +33,8 @@ struct CloudFile
 
 /** \brief Read the blob of a .pcd or .ply file (extension in any case), all fields kept.
   *
-  * PCD: pcl::decomp::checkPcdFile first (PCL 1.13's reader crashes or allocates what a lying
-  * header claims), then PCL's reader. PLY: pcl::decomp::readPly (PCL's PLY reader aborts on
+  * PCD: pcl::decomp::readPcdFile (the header checked by checkPcdFile first, then ascii,
+  * binary or binary_compressed data, laid out as PCL's reader lays them out). PLY: pcl::decomp::readPly (PCL's PLY reader aborts on
   * a header declaring 2e9 vertices); vertex properties become fields of their own type,
   * `nx ny nz` are called `normal_x ...` and `red green blue [alpha]` are packed into `rgb`
   * (`rgba`), as PCL names them. The blob's layout is then checked (data against width,

@@ -5,8 +5,9 @@
 
 #include <pcl/decomp/part_colors.h>
 
-#include <pcl/io/pcd_io.h>
+#include <pcl/common/io.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <cstring>
 #include <limits>
@@ -104,9 +105,32 @@ labelledCloud (const pcl::PCLPointCloud2& input, const std::vector<int>& labels,
 void
 writePcdBinary (std::ostream& out, const pcl::PCLPointCloud2& cloud)
 {
-  pcl::PCDWriter writer;
-  out << writer.generateHeaderBinary (cloud, Eigen::Vector4f::Zero (), Eigen::Quaternionf::Identity ())
-      << "DATA binary\n";
+  // PCL's header (pcl::PCDWriter::generateHeaderBinary): fields by offset, a gap written as a
+  // padding field "_" of unsigned bytes, and "rgb" typed U (PCL's packed colour).
+  std::vector<pcl::PCLPointField> fields = cloud.fields;
+  std::sort (fields.begin (), fields.end (), [] (const auto& a, const auto& b) { return a.offset < b.offset; });
+  std::string names, sizes, types, counts;
+  auto add = [&] (const std::string& name, std::size_t size, char type, std::size_t count) {
+    names += " " + name;
+    sizes += " " + std::to_string (size);
+    types += std::string (" ") + type;
+    counts += " " + std::to_string (count);
+  };
+  std::size_t end = 0;
+  for (const auto& f : fields)
+  {
+    if (f.offset > end)
+      add ("_", 1, 'U', f.offset - end);
+    add (f.name, pcl::getFieldSize (f.datatype), f.name == "rgb" ? 'U' : pcl::getFieldType (f.datatype),
+         std::max<std::uint32_t> (f.count, 1));
+    end = f.offset + bytesOf (f);
+  }
+  if (end < cloud.point_step)
+    add ("_", 1, 'U', cloud.point_step - end);
+  out << "# .PCD v0.7 - Point Cloud Data file format\nVERSION 0.7\nFIELDS" << names << "\nSIZE" << sizes
+      << "\nTYPE" << types << "\nCOUNT" << counts << "\nWIDTH " << cloud.width << "\nHEIGHT " << cloud.height
+      << "\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS " << static_cast<std::uint64_t> (cloud.width) * cloud.height
+      << "\nDATA binary\n";
   out.write (reinterpret_cast<const char*> (cloud.data.data ()), static_cast<std::streamsize> (cloud.data.size ()));
 }
 

@@ -8,6 +8,7 @@ shape_decomp_library(pcl_decomp_common
     src/region_adjacency.cpp
     src/parameter_table.cpp
     src/pcd_check.cpp
+    src/pcd_reader.cpp
     src/read_guard.cpp
     src/ply_reader.cpp
     src/point_cloud2_fields.cpp

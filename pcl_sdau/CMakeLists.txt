@@ -7,6 +7,7 @@ shape_decomp_library(pcl_sdau
     src/normal_variation.cpp
     src/contour_points.cpp
     src/critical_markers.cpp
+    src/convex_hull.cpp
     src/geodesic_extremities.cpp
     src/minima_rule_growing.cpp
     src/region_merging.cpp
@@ -23,7 +24,7 @@ shape_decomp_library(pcl_sdau
     src/sdau_pipeline.cpp
     src/sdau_parameters.cpp
     src/sdau_segmentation.cpp
-  DEPENDS pcl_decomp_common pcl_features pcl_search pcl_kdtree pcl_surface pcl_common)
+  DEPENDS pcl_decomp_common pcl_search pcl_kdtree pcl_common)
 
 # Skeletons and semantic graphs of labelled clouds (issue 8).
 target_sources(pcl_sdau PRIVATE
@@ -42,3 +43,10 @@ endif()
 # and not by any installed header (Debian: libnanoflann-dev).
 find_path(NANOFLANN_INCLUDE_DIR nanoflann.hpp REQUIRED)
 target_include_directories(pcl_sdau PRIVATE ${NANOFLANN_INCLUDE_DIR})
+
+# Convex hulls (markers, orientation anchors): Qhull itself, not libpcl_surface, which loads
+# VTK (Debian: libqhull-dev, a dependency of libpcl-dev).
+find_path(QHULL_R_INCLUDE_DIR libqhull_r/qhull_ra.h REQUIRED)
+find_library(QHULL_R_LIBRARY qhull_r REQUIRED)
+target_include_directories(pcl_sdau PRIVATE ${QHULL_R_INCLUDE_DIR})
+target_link_libraries(pcl_sdau PRIVATE ${QHULL_R_LIBRARY})

@@ -5,7 +5,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 
 packages=(g++ make cmake pkg-config libpcl-dev libboost-graph-dev libeigen3-dev libflann-dev
-          libnanoflann-dev
+          libnanoflann-dev libqhull-dev
           libgtest-dev xvfb xauth python3
           # Python bindings and the Dask batch runner (/usr/bin/python3, Debian's modules)
           python3-dev pybind11-dev python3-numpy python3-pytest python3-dask python3-distributed

@@ -2,9 +2,9 @@
  * SPDX-License-Identifier: BSD-3-Clause
  */
 #include <pcl/segmentation/sdau/detail/critical_markers.h>
+#include <pcl/segmentation/sdau/detail/convex_hull.h>
 
 #include <pcl/decomp/union_find.h>
-#include <pcl/surface/convex_hull.h>
 
 #include <algorithm>
 #include <cmath>
@@ -70,30 +70,25 @@ findHullPoints (const pcl::PointCloud<pcl::PointXYZ>& projected, const pcl::Indi
                 float tolerance)
 {
   pcl::Indices result;
-  pcl::PointCloud<pcl::PointXYZ>::Ptr subset (new pcl::PointCloud<pcl::PointXYZ>);
-  subset->reserve (contour.size ());
+  pcl::PointCloud<pcl::PointXYZ> subset;
+  subset.reserve (contour.size ());
   for (const auto i : contour)
   {
     pcl::PointXYZ p = projected[i];
     p.z = 0.0f;
-    subset->push_back (p);
+    subset.push_back (p);
   }
-  if (isDegenerate (*subset))
+  if (isDegenerate (subset))
     return result;
-  pcl::ConvexHull<pcl::PointXYZ> hull;
-  hull.setInputCloud (subset);
-  hull.setDimension (2);
-  pcl::PointCloud<pcl::PointXYZ> hull_points;
-  std::vector<pcl::Vertices> polygons;
-  hull.reconstruct (hull_points, polygons);
-  if (polygons.empty () || polygons[0].vertices.size () < 3)
+  const pcl::Indices corners = convexHullRing2D (subset);
+  if (corners.size () < 3)
     return result;
   std::vector<Eigen::Vector2f> ring;
-  for (const auto v : polygons[0].vertices)
-    ring.emplace_back (hull_points[v].x, hull_points[v].y);
+  for (const auto v : corners)
+    ring.emplace_back (subset[v].x, subset[v].y);
   for (std::size_t k = 0; k < contour.size (); ++k)
   {
-    const Eigen::Vector2f p ((*subset)[k].x, (*subset)[k].y);
+    const Eigen::Vector2f p (subset[k].x, subset[k].y);
     float best = std::numeric_limits<float>::max ();
     for (std::size_t e = 0; e < ring.size () && best > tolerance; ++e)
       best = std::min (best, segmentDistance (p, ring[e], ring[(e + 1) % ring.size ()]));

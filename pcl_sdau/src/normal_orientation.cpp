@@ -2,12 +2,12 @@
  * SPDX-License-Identifier: BSD-3-Clause
  */
 #include <pcl/segmentation/sdau/detail/normal_orientation.h>
+#include <pcl/segmentation/sdau/detail/convex_hull.h>
 #include <pcl/segmentation/sdau/thread_count.h>
 
 #include <pcl/decomp/union_find.h>
 
 #include <pcl/common/centroid.h>
-#include <pcl/surface/convex_hull.h>
 
 #include <Eigen/Eigenvalues>
 
@@ -41,16 +41,7 @@ convexHullVertices (const pcl::PointCloud<pcl::PointXYZ>& points)
       Eigen::SelfAdjointEigenSolver<Eigen::Matrix3f> (covariance).eigenvalues ();
   if (!(spread[0] > 1e-9f * spread[2]))
     return {};
-  pcl::PointCloud<pcl::PointXYZ>::Ptr copy (new pcl::PointCloud<pcl::PointXYZ> (points));
-  pcl::ConvexHull<pcl::PointXYZ> hull;
-  hull.setInputCloud (copy);
-  hull.setDimension (3);
-  pcl::PointCloud<pcl::PointXYZ> vertices;
-  std::vector<pcl::Vertices> facets;
-  hull.reconstruct (vertices, facets);
-  pcl::PointIndices indices;
-  hull.getHullPointIndices (indices);
-  return indices.indices;
+  return convexHullVertices3D (points);
 }
 
 // Repair of flips the tree made (see the header): patches of points joined through confident

@@ -11,9 +11,9 @@
 #include <pcl/segmentation/sdau/detail/skeleton_paths.h>
 #include <pcl/segmentation/sdau/detail/skeleton_simplification.h>
 #include <pcl/segmentation/sdau/detail/skeleton_smoothing.h>
+#include <pcl/segmentation/sdau/surface_fits.h>
 
 #include <pcl/console/print.h>
-#include <pcl/features/normal_3d.h>
 #include <pcl/kdtree/kdtree_flann.h>
 
 #include <algorithm>
@@ -69,20 +69,14 @@ void
 estimateGraphNormals (const pcl::PointCloud<pcl::PointXYZ>& points,
                       const pcl::decomp::CsrGraph& graph, pcl::PointCloud<pcl::Normal>& normals)
 {
-  normals.resize (points.size ());
-  pcl::NormalEstimation<pcl::PointXYZ, pcl::Normal> estimation;
-  pcl::Indices patch;
+  std::vector<pcl::Indices> patches (points.size ());
   for (std::size_t i = 0; i < points.size (); ++i)
   {
-    patch.assign (1, static_cast<pcl::index_t> (i));
+    patches[i].assign (1, static_cast<pcl::index_t> (i));
     for (auto a = graph.begin (i); a < graph.end (i); ++a)
-      patch.push_back (graph.target (a));
-    pcl::Normal& nrm = normals[i];
-    if (patch.size () < 3 || !estimation.computePointNormal (points, patch, nrm.normal_x,
-                                                            nrm.normal_y, nrm.normal_z,
-                                                            nrm.curvature))
-      nrm.normal_x = nrm.normal_y = nrm.normal_z = std::numeric_limits<float>::quiet_NaN ();
+      patches[i].push_back (graph.target (a));
   }
+  estimateNormals (points, patches, 1, normals);
   detail::orientNormalsOutward (points, graph, normals);
 }
 

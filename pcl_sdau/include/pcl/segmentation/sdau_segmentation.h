@@ -29,7 +29,7 @@ namespace pcl
   *  4. normal variation k_p and its variance V_kp (sdau/detail/normal_variation.h);
   *  5. contour points of the projection onto the representative plane
   *     (sdau/detail/contour_points.h);
-  *  6. hull points H_p from pcl::ConvexHull of the contour (sdau/detail/critical_markers.h);
+  *  6. hull points H_p from the convex hull (Qhull) of the contour (sdau/detail/critical_markers.h);
   *  7. critical markers: hull points clustered with D_th, small clusters dropped, one
   *     point per cluster; or given by setMarkers ();
   *  8. region growing from the markers by the minima rule and the normal-variation

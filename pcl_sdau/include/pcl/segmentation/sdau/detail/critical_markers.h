@@ -19,7 +19,7 @@ namespace detail
 
 /** \brief Hull points H_p (SDAU step 6): the contour points on or near the 2D convex hull.
   *
-  * The hull of the contour points is computed by pcl::ConvexHull (Qhull, dimension 2). Its
+  * The hull of the contour points is computed by Qhull (convexHullRing2D). Its
   * vertices alone are a handful of corners; keeping every contour point within tolerance of
   * a hull edge gives each protrusion tip a cluster of points, which step 7 needs.
   * \param[in] projected planar points (z = 0), e.g. from projectToPlane ()

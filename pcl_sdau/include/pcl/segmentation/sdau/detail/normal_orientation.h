@@ -45,7 +45,7 @@ orientNormalsOutward (const pcl::PointCloud<pcl::PointXYZ>& points,
   * (2) The points are grouped in patches (joined through confident arcs that agree, |cos| >=
   * repair.patch_cosine, at most repair.patch_hops arcs from the patch's first point); two
   * patches agree or not by the sum of the mirrored cosines over the arcs between them, and a
-  * patch holding vertices of the cloud's convex hull (pcl::ConvexHull) is outward by their
+  * patch holding vertices of the cloud's convex hull (convexHullVertices3D) is outward by their
   * majority (there the outward normal points away from the centroid; vertices whose normal
   * is within repair.hull_cosine of the hull's tangent do not vote). The patches' signs follow
   * a maximum spanning forest of that evidence (Kruskal, hull anchors first), and only
