@@ -106,7 +106,7 @@ void
 writePcdBinary (std::ostream& out, const pcl::PCLPointCloud2& cloud)
 {
   // PCL's header (pcl::PCDWriter::generateHeaderBinary): fields by offset, a gap written as a
-  // padding field "_" of unsigned bytes, and "rgb" typed U (PCL's packed colour).
+  // padding field "_" of unsigned bytes.
   std::vector<pcl::PCLPointField> fields = cloud.fields;
   std::sort (fields.begin (), fields.end (), [] (const auto& a, const auto& b) { return a.offset < b.offset; });
   std::string names, sizes, types, counts;
@@ -121,8 +121,7 @@ writePcdBinary (std::ostream& out, const pcl::PCLPointCloud2& cloud)
   {
     if (f.offset > end)
       add ("_", 1, 'U', f.offset - end);
-    add (f.name, pcl::getFieldSize (f.datatype), f.name == "rgb" ? 'U' : pcl::getFieldType (f.datatype),
-         std::max<std::uint32_t> (f.count, 1));
+    add (f.name, pcl::getFieldSize (f.datatype), pcl::getFieldType (f.datatype), std::max<std::uint32_t> (f.count, 1));
     end = f.offset + bytesOf (f);
   }
   if (end < cloud.point_step)

@@ -8,7 +8,9 @@
  */
 #include "../common/test_files.h"
 #include "cloud_file.h"
+#include "cloud_output.h"
 
+#include <pcl/decomp/pcd_reader.h>
 #include <pcl/decomp/point_cloud2_fields.h>
 #include <pcl/decomp/read_guard.h>
 
@@ -450,3 +452,124 @@ TEST (CloudFile, EveryCloudToolTakesTheOrganizedFrame)
   }
 }
 #endif
+
+namespace
+{
+void
+expectSameBlob (const pcl::PCLPointCloud2& a, const pcl::PCLPointCloud2& b)
+{
+  ASSERT_EQ (a.fields.size (), b.fields.size ());
+  for (std::size_t f = 0; f < a.fields.size (); ++f)
+  {
+    EXPECT_EQ (a.fields[f].name, b.fields[f].name) << f;
+    EXPECT_EQ (a.fields[f].offset, b.fields[f].offset) << f;
+    EXPECT_EQ (a.fields[f].datatype, b.fields[f].datatype) << f;
+    EXPECT_EQ (a.fields[f].count, b.fields[f].count) << f;
+  }
+  EXPECT_EQ (a.width, b.width);
+  EXPECT_EQ (a.height, b.height);
+  EXPECT_EQ (a.point_step, b.point_step);
+  EXPECT_EQ (a.row_step, b.row_step);
+  EXPECT_TRUE (a.data == b.data);
+}
+} // namespace
+
+TEST (CloudFile, OwnPcdReaderGivesPclsBlob)
+{
+  // Every PCL datatype but 64-bit integers (PCL 1.13 writes no such field), counts above 1,
+  // NaNs, an organized layout: the blob pcl::io::loadPCDFile makes, byte for byte.
+  pcl::PointCloud<pcl::PointXYZRGBNormal> cloud = referenceCloud ();
+  cloud.width = 10;
+  cloud.height = 5;
+  cloud[3].x = cloud[17].normal_y = std::numeric_limits<float>::quiet_NaN ();
+  pcl::PCDWriter w;
+  std::string error;
+  for (const std::string encoding : {"ascii", "binary", "binary_compressed"})
+  {
+    SCOPED_TRACE (encoding);
+    const std::string path = tempPath ("reader_" + encoding + ".pcd");
+    if (encoding == "ascii")
+      ASSERT_EQ (w.writeASCII (path, cloud), 0);
+    else
+      ASSERT_EQ (encoding == "binary" ? w.writeBinary (path, cloud) : w.writeBinaryCompressed (path, cloud), 0);
+    pcl::PCLPointCloud2 ours, pcls;
+    ASSERT_TRUE (pcl::decomp::readPcdFile (path, ours, error)) << error;
+    ASSERT_EQ (pcl::io::loadPCDFile (path, pcls), 0);
+    expectSameBlob (ours, pcls);
+    EXPECT_FALSE (ours.is_dense);
+  }
+  // Integer fields of each width and a field of 3 values, in ascii and binary.
+  const std::string header = "VERSION 0.7\nFIELDS a b c d e f g\nSIZE 1 1 2 2 4 4 8\nTYPE I U I U I U F\n"
+                             "COUNT 1 1 1 1 1 3 1\nWIDTH 2\nHEIGHT 1\nPOINTS 2\nDATA ";
+  const std::string ascii = writeFile ("reader_ints.pcd", header + "ascii\n-128 255 -32768 65535 -2147483648 "
+                                                                   "4294967295 0 7 -0.5\n\n1 2 3 4 5 6 7 8 1e300\n");
+  pcl::PCLPointCloud2 ours, pcls;
+  ASSERT_TRUE (pcl::decomp::readPcdFile (ascii, ours, error)) << error;
+  ASSERT_EQ (pcl::io::loadPCDFile (ascii, pcls), 0);
+  expectSameBlob (ours, pcls);
+  EXPECT_TRUE (ours.is_dense);
+}
+
+TEST (CloudFile, OwnPcdReaderRefusesBadData)
+{
+  std::string error;
+  pcl::PCLPointCloud2 blob;
+  const std::string header = "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nWIDTH 2\nPOINTS 2\nDATA ascii\n";
+  for (const std::string data : {"1 2 3\n4 5\n", "1 2 3\n4 5 six\n", "1 2 3\n"})
+  {
+    EXPECT_FALSE (pcl::decomp::readPcdFile (writeFile ("bad_ascii.pcd", header + data), blob, error)) << data;
+    EXPECT_NE (error.find ("bad_ascii.pcd"), std::string::npos) << error;
+    EXPECT_TRUE (blob.data.empty ());
+  }
+  EXPECT_FALSE (pcl::decomp::readPcdFile (
+      writeFile ("bad_ints.pcd", "FIELDS x y z\nSIZE 1 4 4\nTYPE U F F\nWIDTH 1\nDATA ascii\n256 0 0\n"), blob, error));
+  EXPECT_FALSE (pcl::decomp::readPcdFile (
+      writeFile ("bad_type.pcd", "FIELDS x y z\nSIZE 2 4 4\nTYPE F F F\nWIDTH 1\nDATA ascii\n1 0 0\n"), blob, error));
+  EXPECT_NE (error.find ("TYPE"), std::string::npos) << error;
+  // A compressed block whose back-references point before its start, or that expands to
+  // too few bytes, is refused (PCL's own files are read by the test above).
+  auto compressed = [] (const std::vector<std::uint8_t>& block) {
+    std::string s = "FIELDS x\nSIZE 4\nTYPE F\nWIDTH 2\nDATA binary_compressed\n";
+    put<std::uint32_t> (s, static_cast<std::uint32_t> (block.size ()));
+    put<std::uint32_t> (s, 8);
+    s.append (block.begin (), block.end ());
+    return s;
+  };
+  // Literal run of 4 bytes, then "repeat 4 bytes from 4 back": 8 bytes, valid.
+  EXPECT_TRUE (pcl::decomp::readPcdFile (writeFile ("lzf_ok.pcd", compressed ({3, 0, 0, 128, 63, 64, 3})), blob,
+                                         error)) << error;
+  ASSERT_EQ (blob.data.size (), 8u);
+  float second;
+  std::memcpy (&second, blob.data.data () + 4, 4);
+  EXPECT_EQ (second, 1.0f);
+  EXPECT_FALSE (pcl::decomp::readPcdFile (writeFile ("lzf_far.pcd", compressed ({3, 0, 0, 128, 63, 64, 9})), blob,
+                                          error));
+  EXPECT_FALSE (pcl::decomp::readPcdFile (writeFile ("lzf_short.pcd", compressed ({3, 0, 0, 128, 63, 0, 1})),
+                                          blob, error));
+}
+
+TEST (CloudFile, LabelledPcdHeaderIsPclsBinaryHeader)
+{
+  // The tools write PCL's header themselves: the same bytes as PCDWriter::generateHeaderBinary,
+  // for packed fields and for a gap at the end (a padding field).
+  pcl::PCLPointCloud2 packed, gaps;
+  pcl::PointCloud<pcl::PointXYZRGB> coloured (3, 1);
+  pcl::toPCLPointCloud2 (coloured, packed);
+  ASSERT_EQ (packed.fields.size (), 4u);
+  ASSERT_EQ (packed.fields[3].name, "rgb");
+  packed.fields[3].offset = 12; // x y z rgb without padding
+  packed.point_step = 16;
+  packed.row_step = 48;
+  packed.data.resize (48);
+  pcl::toPCLPointCloud2 (pcl::PointCloud<pcl::PointXYZ> (2, 1), gaps); // 4 bytes after z
+  for (const pcl::PCLPointCloud2* c : {&packed, &gaps})
+  {
+    std::ostringstream ours;
+    writePcdBinary (ours, *c);
+    pcl::PCDWriter w;
+    const std::string pcls =
+        w.generateHeaderBinary (*c, Eigen::Vector4f::Zero (), Eigen::Quaternionf::Identity ()) + "DATA binary\n";
+    EXPECT_EQ (ours.str ().substr (0, pcls.size ()), pcls);
+    EXPECT_EQ (ours.str ().size (), pcls.size () + c->data.size ());
+  }
+}
