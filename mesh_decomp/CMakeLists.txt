@@ -20,6 +20,6 @@ shape_decomp_library(pcl_mesh_decomp
     src/mesh_decomposition.cpp
     src/critical_point_parameters.cpp src/seed_flood.cpp src/critical_point_decomposition.cpp
     src/star_shaped.cpp src/control_skeleton.cpp src/skinning.cpp src/posing.cpp src/label_hierarchy.cpp
-  DEPENDS pcl_decomp_common pcl_common pcl_io Boost::boost)
+  DEPENDS pcl_decomp_common pcl_common Boost::boost)
 # Multi-resolution fuzzy cuts: VTK's quadric decimation and PCL's kd-tree, kept out of the headers.
 target_link_libraries(pcl_mesh_decomp PRIVATE pcl_kdtree VTK::FiltersCore VTK::CommonDataModel VTK::CommonCore)

@@ -45,7 +45,7 @@ pybind11_add_module(_core MODULE NO_EXTRAS # no LTO: link time matters more here
   ${apps_dir}/sdau_segment_skeleton.cpp
   ${apps_dir}/skeleton_outputs.cpp)
 target_include_directories(_core PRIVATE ${apps_dir} ${apps_dir}/batch)
-target_link_libraries(_core PRIVATE shape_decomp_batch pcl_sdau pcl_mesh_decomp pcl_decomp_common pcl_io pcl_common)
+target_link_libraries(_core PRIVATE shape_decomp_batch pcl_sdau pcl_mesh_decomp pcl_decomp_common pcl_common)
 target_compile_options(_core PRIVATE -Wall -Wextra)
 # Importable from the build tree (the tests use it there); installed next to the libraries.
 file(RELATIVE_PATH _lib_from_package

@@ -17,8 +17,6 @@
 
 #include <pcl/common/io.h>
 #include <pcl/conversions.h>
-#include <pcl/io/pcd_io.h>
-#include <pcl/io/ply_io.h>
 
 #include <pybind11/stl.h>
 
