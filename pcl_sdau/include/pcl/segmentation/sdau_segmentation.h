@@ -584,6 +584,11 @@ protected:
                   const pcl::PointCloud<pcl::PointXYZ>& points,
                   sdau::detail::NeighbourLists& knn);
 
+  /** \brief The caller's markers and normals (given, or the points' own) in work order, and
+    * the caller's order of the work points; false (after PCL_ERROR) for a bad marker. */
+  bool
+  gatherInput (const sdau::detail::WorkPoints& work, sdau::detail::PipelineInput& in) const;
+
   /** \brief The pipeline's results, mapped back from the work points (res is emptied). */
   void
   storeResults (const sdau::detail::WorkPoints& work, sdau::detail::PipelineResults& res);

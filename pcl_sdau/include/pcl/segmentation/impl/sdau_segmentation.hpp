@@ -122,6 +122,26 @@ pcl::SDAUSegmentation<PointT>::segmentInput (std::vector<pcl::PointIndices>& par
   progress_.report ("neighbours", 0.0);
   findNeighbours (work, in.points, in.neighbours);
   const double knn_ms = sdau::detail::millisecondsSince (start);
+  if (!gatherInput (work, in))
+    return false;
+  sdau::detail::PipelineResults res;
+  if (!sdau::detail::runPipeline (in, parameters_, res, progress_))
+    return false;
+  in = sdau::detail::PipelineInput (); // the neighbour lists go before the graph is copied
+  storeResults (work, res);
+  timings_.knn += knn_ms;
+  timings_.total = sdau::detail::millisecondsSince (start);
+  assembleParts (work, res.labels, parts);
+  progress_.report ("done", 1.0);
+  return true;
+}
+
+template <typename PointT>
+bool
+pcl::SDAUSegmentation<PointT>::gatherInput (const sdau::detail::WorkPoints& work,
+                                            sdau::detail::PipelineInput& in) const
+{
+  const char* where = "[pcl::SDAUSegmentation::segment]";
   if (!sdau::detail::toWork (work, user_markers_, where, in.markers))
     return false;
   if (input_normals_)
@@ -132,16 +152,6 @@ pcl::SDAUSegmentation<PointT>::segmentInput (std::vector<pcl::PointIndices>& par
   in.scan_order.resize (work.position.size ());
   for (std::size_t w = 0; w < work.position.size (); ++w)
     in.scan_order[work.position[w]] = static_cast<pcl::index_t> (w);
-
-  sdau::detail::PipelineResults res;
-  if (!sdau::detail::runPipeline (in, parameters_, res, progress_))
-    return false;
-  in = sdau::detail::PipelineInput (); // the neighbour lists go before the graph is copied
-  storeResults (work, res);
-  timings_.knn += knn_ms;
-  timings_.total = sdau::detail::millisecondsSince (start);
-  assembleParts (work, res.labels, parts);
-  progress_.report ("done", 1.0);
   return true;
 }
 
