@@ -5,12 +5,15 @@
  * clouds of growing size sampled from one mesh, by stage, with peak memory and the growth
  * exponent (least-squares slope of log time against log points). Prints figures; not a test.
  *   bench_sdau_segmentation [MESH.off] [--sizes 10000,100000,1000000] [--threads N]
- *                           [--repeats R]
+ *                           [--repeats R] [--max-points M [--transfer K] [--agreement]]
  * The default mesh is samples/humanoid.off. Repeats (default 3) apply below 500k points;
- * larger clouds run once.
+ * larger clouds run once. --max-points and --transfer set resolution.max_points and
+ * resolution.transfer_neighbours (multi-resolution); --agreement also runs every point and
+ * prints 1 - RI between the two labellings.
  */
 #include "bench_support.h"
 
+#include <pcl/decomp/segmentation_metrics.h>
 #include <pcl/mesh_decomp/mesh_sampling.h>
 #include <pcl/segmentation/sdau_segmentation.h>
 
@@ -62,6 +65,9 @@ main (int argc, char** argv)
   std::vector<std::size_t> sizes{10000, 100000, 1000000};
   unsigned int threads = 1;
   int repeats = 3;
+  std::size_t max_points = 0;
+  bool agreement = false;
+  int transfer = pcl::SDAUParameters ().resolution.transfer_neighbours;
   for (int i = 1; i < argc; ++i)
   {
     const std::string a = argv[i];
@@ -77,9 +83,17 @@ main (int argc, char** argv)
       threads = static_cast<unsigned int> (std::atoi (argv[++i]));
     else if (a == "--repeats" && i + 1 < argc)
       repeats = std::max (1, std::atoi (argv[++i]));
+    else if (a == "--max-points" && i + 1 < argc)
+      max_points = std::strtoul (argv[++i], nullptr, 10);
+    else if (a == "--transfer" && i + 1 < argc)
+      transfer = std::atoi (argv[++i]);
+    else if (a == "--agreement")
+      agreement = true;
     else if (a == "-h" || a == "--help")
     {
-      std::printf ("usage: %s [MESH.off] [--sizes N,N,...] [--threads N] [--repeats R]\n", argv[0]);
+      std::printf ("usage: %s [MESH.off] [--sizes N,N,...] [--threads N] [--repeats R] "
+                   "[--max-points M [--transfer K] [--agreement]]\n",
+                   argv[0]);
       return 0;
     }
     else
@@ -93,8 +107,8 @@ main (int argc, char** argv)
     return 1;
   }
   pcl::console::setVerbosityLevel (pcl::console::L_ERROR);
-  std::printf ("SDAUSegmentation, default parameters, %u thread(s), mesh %s\n", threads,
-               mesh_path.c_str ());
+  std::printf ("SDAUSegmentation, default parameters, %u thread(s), mesh %s, max points %zu\n",
+               threads, mesh_path.c_str (), max_points);
   std::printf ("%9s %9s %9s %8s %6s | wall ms by stage: knn normals curvature contour hull "
                "clustering markers growing merging\n",
                "points", "wall ms", "CPU ms", "RSS MB", "parts");
@@ -110,7 +124,11 @@ main (int argc, char** argv)
       (*cloud)[i].getVector3fMap () = samples.points[i].cast<float> ();
 
     pcl::SDAUSegmentation<pcl::PointXYZ> sdau;
-    sdau.setNumberOfThreads (threads);
+    pcl::SDAUParameters parameters;
+    parameters.resolution.max_points = max_points;
+    parameters.resolution.transfer_neighbours = transfer;
+    parameters.run.threads = threads;
+    sdau.setParameters (parameters);
     sdau.setInputCloud (cloud);
     std::vector<pcl::PointIndices> parts;
     pcl::SDAUStageTimings best;
@@ -129,6 +147,15 @@ main (int argc, char** argv)
                  n, best.total, best_cpu, bench::peakRssMb (), parts.size (), best.knn,
                  best.normals, best.curvature, best.contour, best.hull, best.clustering,
                  best.markers, best.growing, best.merging);
+    if (agreement && max_points > 0)
+    {
+      const std::vector<int> sampled = sdau.getPointLabels ();
+      parameters.resolution.max_points = 0;
+      sdau.setParameters (parameters);
+      sdau.segment (parts);
+      std::printf ("%9s 1 - RI against every point segmented: %.4f (%zu parts there)\n", "",
+                   pcl::decomp::randIndexError (sampled, sdau.getPointLabels ()), parts.size ());
+    }
     std::fflush (stdout);
     xs.push_back (static_cast<double> (n));
     walls.push_back (best.total);

@@ -127,6 +127,50 @@ nearestNeighbours (const pcl::PointCloud<pcl::PointXYZ>& points, int k, unsigned
   }
 }
 
+std::vector<int>
+voteLabels (const pcl::PointCloud<pcl::PointXYZ>& sample, const std::vector<int>& sample_labels,
+            const pcl::PointCloud<pcl::PointXYZ>& points, int k, unsigned int threads)
+{
+  const std::size_t n = points.size ();
+  const std::size_t voters = static_cast<std::size_t> (std::max (1, std::min<int> (k, sample.size ())));
+  std::vector<int> labels (n, -1);
+  if (sample.empty ())
+    return labels;
+  const CloudAdaptor adaptor{sample};
+  const CloudTree tree (3, adaptor, nanoflann::KDTreeSingleIndexAdaptorParams (kKnnLeafSize));
+  threads = threadCount (threads);
+#pragma omp parallel num_threads (threads)
+  {
+    std::vector<std::uint32_t> found (voters);
+    std::vector<float> found_d2 (voters);
+#pragma omp for schedule (static)
+    for (std::ptrdiff_t i = 0; i < static_cast<std::ptrdiff_t> (n); ++i)
+    {
+      OrderedNeighbours result (voters, found.data (), found_d2.data ());
+      tree.findNeighbors (result, points[i].data, nanoflann::SearchParams ());
+      // The most votes; among labels with as many, the one of the nearest voter (the
+      // voters come by increasing distance). Unlabelled voters do not vote.
+      int best = -1, best_votes = 0;
+      for (std::size_t a = 0; a < result.size (); ++a)
+      {
+        const int label = sample_labels[found[a]];
+        if (label < 0 || label == best)
+          continue;
+        int votes = 0;
+        for (std::size_t b = 0; b < result.size (); ++b)
+          votes += sample_labels[found[b]] == label;
+        if (votes > best_votes)
+        {
+          best = label;
+          best_votes = votes;
+        }
+      }
+      labels[i] = best;
+    }
+  }
+  return labels;
+}
+
 pcl::decomp::CsrGraph
 buildKnnGraph (const std::vector<pcl::Indices>& neighbours,
                const std::vector<std::vector<float>>& sqr_distances, double max_distance,

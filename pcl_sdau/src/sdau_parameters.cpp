@@ -227,6 +227,13 @@ SDAUParameters::table ()
              "two elongated parts that each share this much of their boundary with a common "
              "third part are siblings on a body and stay apart");
 
+  t.addInteger ("resolution.max_points", resolution.max_points, 1000, 2000000000, "points",
+                "most points segmented: a larger cloud is segmented on an even sample of this "
+                "many and every point takes the label its nearest sampled points vote for")
+      .allow (0, "every point");
+  t.addInteger ("resolution.transfer_neighbours", resolution.transfer_neighbours, 1, 64, "",
+                "sampled points voting for each point's label (multi-resolution only)");
+
   t.addInteger ("run.threads", run.threads, 0, 1024, "",
                 "threads for the per-point steps (the result does not depend on them); 0: "
                 "automatic");

@@ -188,6 +188,72 @@ TEST (SDAUSteps, GivenSearchMethodGivesTheSameParts)
   EXPECT_EQ (own.getPointLabels (), given.getPointLabels ());
 }
 
+TEST (SDAUSteps, VoteLabelsTakesTheMajorityThenTheNearest)
+{
+  // Sample on a line at x = 0, 1, 2, 3, 10 with labels 0 0 1 -1 1.
+  pcl::PointCloud<pcl::PointXYZ> sample, points;
+  for (const float x : {0.0f, 1.0f, 2.0f, 3.0f, 10.0f})
+    sample.push_back (pcl::PointXYZ (x, 0.0f, 0.0f));
+  const std::vector<int> labels = {0, 0, 1, -1, 1};
+  for (const float x : {0.4f, 2.1f, 2.9f, 100.0f})
+    points.push_back (pcl::PointXYZ (x, 0.0f, 0.0f));
+  // k = 3: 0.4 -> voters 0, 1, 2 (0 0 1): 0. 2.1 -> 2, 3, 1 (1, -, 0): a tie, the nearest (1).
+  // 2.9 -> 3, 2, 1 (-, 1, 0): a tie, the nearest labelled (1). 100 -> 10, 3, 2 (1, -, 1): 1.
+  EXPECT_EQ (voteLabels (sample, labels, points, 3, 1), (std::vector<int>{0, 1, 1, 1}));
+  // k = 1: the nearest sample point's label, -1 when it has none.
+  EXPECT_EQ (voteLabels (sample, labels, points, 1, 1), (std::vector<int>{0, 1, -1, 1}));
+  // k above the sample size is clamped; threads do not change the labels.
+  EXPECT_EQ (voteLabels (sample, labels, points, 64, 2), voteLabels (sample, labels, points, 5, 1));
+}
+
+TEST (SDAUSteps, MultiResolutionLabelsEveryPointAndFindsTheParts)
+{
+  // A star of 5 arms, 12000 points segmented on a sample of 4000: every point is labelled,
+  // the per-point results describe the sample, each arm and the body is found (IoU >= 0.8
+  // with a part), and the labels do not depend on the threads.
+  const auto shape = sdau_test::sampleUnion (sdau_test::starParts (), 12000);
+  pcl::SDAUParameters p;
+  p.resolution.max_points = 4000;
+  std::vector<std::vector<int>> runs;
+  for (const unsigned threads : {1u, 2u})
+  {
+    p.run.threads = threads;
+    pcl::SDAUSegmentation<pcl::PointXYZ> sdau;
+    sdau.setInputCloud (shape.cloud);
+    ASSERT_TRUE (sdau.setParameters (p));
+    std::vector<pcl::PointIndices> parts;
+    ASSERT_TRUE (sdau.segment (parts));
+    EXPECT_EQ (sdau.getProcessedIndices ().size (), 4000u);
+    EXPECT_EQ (sdau.getNormals ().size (), 4000u);
+    const std::vector<int>& labels = sdau.getPointLabels ();
+    ASSERT_EQ (labels.size (), shape.cloud->size ());
+    EXPECT_EQ (std::count (labels.begin (), labels.end (), -1), 0);
+    std::size_t covered = 0;
+    for (const auto& part : parts)
+      covered += part.indices.size ();
+    EXPECT_EQ (covered, shape.cloud->size ());
+    runs.push_back (labels);
+  }
+  EXPECT_EQ (runs[0], runs[1]);
+  const int truth_parts = *std::max_element (shape.labels.begin (), shape.labels.end ()) + 1;
+  const int found_parts = *std::max_element (runs[0].begin (), runs[0].end ()) + 1;
+  for (int t = 0; t < truth_parts; ++t)
+  {
+    double best = 0.0;
+    for (int f = 0; f < found_parts; ++f)
+    {
+      std::size_t both = 0, either = 0;
+      for (std::size_t i = 0; i < runs[0].size (); ++i)
+      {
+        both += shape.labels[i] == t && runs[0][i] == f;
+        either += shape.labels[i] == t || runs[0][i] == f;
+      }
+      best = std::max (best, double (both) / double (either));
+    }
+    EXPECT_GE (best, 0.8) << "true part " << t;
+  }
+}
+
 TEST (SDAUSteps, ContourPointsOfADiscLieOnItsRim)
 {
   const double spacing = 0.02;

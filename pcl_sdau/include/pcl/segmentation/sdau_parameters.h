@@ -227,6 +227,19 @@ struct SDAUParameters
     double sibling_share = 0.1;
   } noise;
 
+  /** \brief Multi-resolution: clouds of more points are segmented on an even sample of them
+    * and every point takes the labels its nearest sampled points vote for (for clouds whose
+    * full run would not fit in memory or time; the per-point results of the class then
+    * describe the sample). */
+  struct Resolution
+  {
+    /// Most points segmented; 0: every point. A cloud of n points above it is sampled at every
+    /// ceil (n / max_points)-th point of its Morton order (an even spread over space).
+    std::size_t max_points = 0;
+    /// Sampled points that vote for the label of each point (the most votes win).
+    int transfer_neighbours = 8;
+  } resolution;
+
   /** \brief How the steps run (no effect on the result). */
   struct Run
   {

@@ -68,6 +68,13 @@ namespace pcl
   * input point getProcessedIndices ()[i] (the identity when no indices are set). Marker,
   * contour and hull indices, parts and getPointLabels () refer to the input cloud.
   *
+  * Clouds too big for one run (SDAUParameters::Resolution, off by default): with more
+  * processed points than resolution.max_points, an even sample of them is segmented (every
+  * stride-th point of their Morton order) and every point takes the label most of its
+  * resolution.transfer_neighbours nearest sampled points carry. The per-point results and
+  * getProcessedIndices () then describe the sample; a search method set by setSearchMethod
+  * is not used for the sample's neighbours (it indexes all the points).
+  *
   * \code
   * pcl::SDAUSegmentation<pcl::PointXYZ> sdau;
   * sdau.setInputCloud (cloud);
@@ -543,7 +550,9 @@ public:
     return graph_;
   }
 
-  /** \brief Input index of each processed point. */
+  /** \brief Input index of each processed point; with resolution.max_points below their
+    * number, of each sampled point (the per-point results then describe the sample, the
+    * labels and parts every processed point). */
   const pcl::Indices&
   getProcessedIndices () const { return processed_; }
 
@@ -577,8 +586,16 @@ protected:
   typename pcl::PointCloud<ColoredPoint>::Ptr
   coloredCloud () const;
 
+  /** \brief With more work points than resolution.max_points, the work points become an
+    * even sample of them (every stride-th in Morton order) and whole keeps them all.
+    * \return whether the points were sampled */
+  bool
+  sampleWork (sdau::detail::WorkPoints& work, pcl::PointCloud<pcl::PointXYZ>& points,
+              sdau::detail::SampledWork& whole) const;
+
   /** \brief The k nearest processed neighbours of every work point (points: their
-    * positions), by the search method or, without one, sdau::detail::nearestNeighbours. */
+    * positions), by the search method or, without one or on a sample of the processed points,
+    * sdau::detail::nearestNeighbours. */
   void
   findNeighbours (const sdau::detail::WorkPoints& work,
                   const pcl::PointCloud<pcl::PointXYZ>& points,

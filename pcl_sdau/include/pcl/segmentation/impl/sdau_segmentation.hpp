@@ -119,6 +119,8 @@ pcl::SDAUSegmentation<PointT>::segmentInput (std::vector<pcl::PointIndices>& par
   if (!checkInput () ||
       !sdau::detail::makeWorkPoints (*input_, *indices_, true, where, work, in.points))
     return false;
+  sdau::detail::SampledWork whole;
+  const bool sampled = sampleWork (work, in.points, whole);
   progress_.report ("neighbours", 0.0);
   findNeighbours (work, in.points, in.neighbours);
   const double knn_ms = sdau::detail::millisecondsSince (start);
@@ -127,11 +129,15 @@ pcl::SDAUSegmentation<PointT>::segmentInput (std::vector<pcl::PointIndices>& par
   sdau::detail::PipelineResults res;
   if (!sdau::detail::runPipeline (in, parameters_, res, progress_))
     return false;
+  if (sampled)
+    res.labels = sdau::detail::voteLabels (in.points, res.labels, whole.all_points,
+                                           parameters_.resolution.transfer_neighbours,
+                                           sdau::detail::threadCount (parameters_.run.threads));
   in = sdau::detail::PipelineInput (); // the neighbour lists go before the graph is copied
   storeResults (work, res);
   timings_.knn += knn_ms;
   timings_.total = sdau::detail::millisecondsSince (start);
-  assembleParts (work, res.labels, parts);
+  assembleParts (sampled ? whole.all : work, res.labels, parts);
   progress_.report ("done", 1.0);
   return true;
 }
@@ -194,6 +200,38 @@ pcl::SDAUSegmentation<PointT>::checkInput () const
 }
 
 template <typename PointT>
+bool
+pcl::SDAUSegmentation<PointT>::sampleWork (sdau::detail::WorkPoints& work,
+                                           pcl::PointCloud<pcl::PointXYZ>& points,
+                                           sdau::detail::SampledWork& whole) const
+{
+  const std::size_t n = work.input.size (), most = parameters_.resolution.max_points;
+  if (most == 0 || n <= most)
+    return false;
+  whole.stride = (n + most - 1) / most;
+  whole.all = std::move (work);
+  whole.all_points = std::move (points);
+  work = sdau::detail::WorkPoints ();
+  points.clear ();
+  work.to_work.assign (whole.all.to_work.size (), -1);
+  // (position among the processed indices, sample index): the sample's own positions.
+  std::vector<std::pair<pcl::index_t, pcl::index_t>> by_position;
+  for (std::size_t w = 0; w < n; w += whole.stride)
+  {
+    const auto s = static_cast<pcl::index_t> (work.input.size ());
+    work.input.push_back (whole.all.input[w]);
+    work.to_work[whole.all.input[w]] = s;
+    points.push_back (whole.all_points[w]);
+    by_position.emplace_back (whole.all.position[w], s);
+  }
+  std::sort (by_position.begin (), by_position.end ());
+  work.position.resize (by_position.size ());
+  for (std::size_t r = 0; r < by_position.size (); ++r)
+    work.position[by_position[r].second] = static_cast<pcl::index_t> (r);
+  return true;
+}
+
+template <typename PointT>
 void
 pcl::SDAUSegmentation<PointT>::findNeighbours (const sdau::detail::WorkPoints& work,
                                                const pcl::PointCloud<pcl::PointXYZ>& points,
@@ -202,7 +240,7 @@ pcl::SDAUSegmentation<PointT>::findNeighbours (const sdau::detail::WorkPoints& w
   const std::size_t n = work.input.size ();
   const int k = parameters_.neighboursFor (n);
   const unsigned int threads = sdau::detail::threadCount (parameters_.run.threads);
-  if (!search_)
+  if (!search_ || n != indices_->size ())
   {
     sdau::detail::nearestNeighbours (points, k + 1, threads, knn);
     return;
@@ -250,7 +288,9 @@ void
 pcl::SDAUSegmentation<PointT>::storeResults (const sdau::detail::WorkPoints& work,
                                              sdau::detail::PipelineResults& res)
 {
-  processed_ = *indices_;
+  processed_.resize (work.input.size ());
+  for (std::size_t w = 0; w < work.input.size (); ++w)
+    processed_[work.position[w]] = work.input[w];
   // The lists were built sorted by work index; contour and hull are sets (sorted again by
   // input index), markers keep their order (it ranks them).
   auto toInput = [&] (const pcl::Indices& list, bool sorted) {

@@ -57,6 +57,22 @@ void
 nearestNeighbours (const pcl::PointCloud<pcl::PointXYZ>& points, int k, unsigned int threads,
                    NeighbourLists& knn);
 
+/** \brief Labels carried from a segmented sample to other points: each point takes the label
+  * most of its k nearest sample points carry (unlabelled ones do not vote; among labels with as
+  * many votes, the nearest voter's), -1 when none of them is labelled. Interior points get
+  * their part's label from unanimous voters; the vote settles the points along boundaries,
+  * where one nearest neighbour would copy the sample's jagged border. One kd-tree over the
+  * sample, O(n (k + log m)) for n points and m samples, O(k) memory per thread.
+  * \param[in] sample the segmented points
+  * \param[in] sample_labels one label per sample point (-1: unlabelled)
+  * \param[in] points the points to label
+  * \param[in] k voters per point (clamped to [1, sample size])
+  * \param[in] threads threads for the queries (0 = automatic); the labels are the same
+  * \return one label per point */
+std::vector<int>
+voteLabels (const pcl::PointCloud<pcl::PointXYZ>& sample, const std::vector<int>& sample_labels,
+            const pcl::PointCloud<pcl::PointXYZ>& points, int k, unsigned int threads);
+
 /** \brief The undirected k-nearest-neighbour graph of a point cloud (SDAU step 1).
   * \param[in] neighbours one neighbour list per point (indices into the same point set; the
   *            point itself may appear and is skipped)

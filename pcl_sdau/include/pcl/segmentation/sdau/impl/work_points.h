@@ -30,6 +30,15 @@ struct WorkPoints
   std::vector<int> to_work;           ///< per input point: its work point, -1 when not processed
 };
 
+/** \brief Every work point, kept aside while a sample of them is segmented
+  * (SDAUParameters::Resolution): sample point s is work point s x stride. */
+struct SampledWork
+{
+  WorkPoints all;                              ///< every work point
+  pcl::PointCloud<pcl::PointXYZ> all_points;   ///< their positions
+  std::size_t stride = 1;
+};
+
 /** \brief Whether the indices lie in the cloud and their points are finite; PCL_ERROR
   * (prefixed with where) and false otherwise. */
 template <typename PointT>
