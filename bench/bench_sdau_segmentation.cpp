@@ -153,7 +153,7 @@ main (int argc, char** argv)
       parameters.resolution.max_points = 0;
       sdau.setParameters (parameters);
       sdau.segment (parts);
-      std::printf ("%9s 1 - RI against every point segmented: %.4f (%zu parts there)\n", "",
+      std::printf ("%9s 1 - RI against every point segmented: %.5f (%zu parts there)\n", "",
                    pcl::decomp::randIndexError (sampled, sdau.getPointLabels ()), parts.size ());
     }
     std::fflush (stdout);

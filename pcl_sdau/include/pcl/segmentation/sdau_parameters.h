@@ -236,8 +236,9 @@ struct SDAUParameters
     /// Most points segmented; 0: every point. A cloud of n points above it is sampled at every
     /// ceil (n / max_points)-th point of its Morton order (an even spread over space).
     std::size_t max_points = 0;
-    /// Sampled points that vote for the label of each point (the most votes win).
-    int transfer_neighbours = 8;
+    /// Sampled points that vote for the label of each point (the most votes win); 1: the
+    /// nearest sampled point's label.
+    int transfer_neighbours = 1;
   } resolution;
 
   /** \brief How the steps run (no effect on the result). */

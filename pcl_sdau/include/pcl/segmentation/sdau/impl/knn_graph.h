@@ -59,10 +59,10 @@ nearestNeighbours (const pcl::PointCloud<pcl::PointXYZ>& points, int k, unsigned
 
 /** \brief Labels carried from a segmented sample to other points: each point takes the label
   * most of its k nearest sample points carry (unlabelled ones do not vote; among labels with as
-  * many votes, the nearest voter's), -1 when none of them is labelled. Interior points get
-  * their part's label from unanimous voters; the vote settles the points along boundaries,
-  * where one nearest neighbour would copy the sample's jagged border. One kd-tree over the
-  * sample, O(n (k + log m)) for n points and m samples, O(k) memory per thread.
+  * many votes, the nearest voter's), -1 when none of them is labelled; k = 1 copies the
+  * nearest sample point's label. Only points near a boundary can get a label other than the
+  * nearest sample's. One kd-tree over the sample, O(n (k + log m)) for n points and m
+  * samples, O(k) memory per thread.
   * \param[in] sample the segmented points
   * \param[in] sample_labels one label per sample point (-1: unlabelled)
   * \param[in] points the points to label
