@@ -230,7 +230,8 @@ readCloudBlob (std::istream& in, const std::string& name, const std::string& ext
     error = "cannot read " + why;
     return false;
   }
-  // PCL's PCD reader takes a path: the stream goes to a private temporary file.
+  // readPcdFile takes a path (it checks the file's size first): the stream goes to a private
+  // temporary file.
   char path[] = "/tmp/cloud_file_XXXXXX.pcd";
   const int fd = mkstemps (path, 4);
   if (fd < 0)

@@ -44,7 +44,7 @@ bool
 readCloudBlob (const std::string& path, pcl::PCLPointCloud2& blob, std::string& error);
 
 /** \brief readCloudBlob from a stream; `extension` ".pcd" or ".ply". A PCD stream is copied
-  * to a temporary file first (PCL's PCD reader takes a path). For the fuzz targets. */
+  * to a temporary file first (readPcdFile takes a path). For the fuzz targets. */
 bool
 readCloudBlob (std::istream& in, const std::string& name, const std::string& extension,
                pcl::PCLPointCloud2& blob, std::string& error);

@@ -1,7 +1,7 @@
 /*
  * SPDX-License-Identifier: BSD-3-Clause
  *
- * libFuzzer target: the PCD reader as the tools use it (checkPcdFile, then PCL's reader,
+ * libFuzzer target: the PCD reader as the tools use it (readPcdFile: checkPcdFile, then the data,
  * then the blob's layout check, the coordinates of any type and the label field).
  */
 #include "cloud_file.h"
