@@ -6,23 +6,6 @@
 #include <pcl/segmentation/critical_point_parameters.h>
 #include <pcl/segmentation/fuzzy_cut_parameters.h>
 
-namespace
-{
-/** The fields where preset differs from defaults, as switches of one option (a preset of
-  * tool::CommandLine::table). */
-void
-addPreset (const std::string& option, const pcl::decomp::ParameterTable& defaults,
-           const pcl::decomp::ParameterTable& preset, std::vector<tool::ParameterAlias>& aliases)
-{
-  for (const auto& e : preset.entries ())
-  {
-    const auto* d = defaults.find (e.name);
-    if (!d || d->get () != e.get ())
-      aliases.push_back ({option, e.name, e.get ()});
-  }
-}
-} // namespace
-
 const std::vector<tool::ParameterAlias>&
 fuzzyCutOptionAliases ()
 {
@@ -45,7 +28,7 @@ fuzzyCutOptionAliases ()
   static const std::vector<tool::ParameterAlias> with_preset = [] {
     std::vector<tool::ParameterAlias> all = aliases;
     pcl::FuzzyCutParameters defaults, paper = pcl::FuzzyCutParameters::paper ();
-    addPreset ("--paper", defaults.table (), paper.table (), all);
+    tool::addPreset ("--paper", defaults.table (), paper.table (), all);
     return all;
   }();
   return with_preset;
@@ -71,7 +54,7 @@ criticalPointOptionAliases ()
   static const std::vector<tool::ParameterAlias> with_preset = [] {
     std::vector<tool::ParameterAlias> all = aliases;
     pcl::CriticalPointParameters defaults, paper = pcl::CriticalPointParameters::paper ();
-    addPreset ("--paper", defaults.table (), paper.table (), all);
+    tool::addPreset ("--paper", defaults.table (), paper.table (), all);
     return all;
   }();
   return with_preset;

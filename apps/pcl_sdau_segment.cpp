@@ -59,8 +59,8 @@ struct Settings
   const pcl::decomp::ParameterTable table = parameters.table ();
 };
 
-/** \brief The option names the tool had before it read the parameter table; each is the
-  * same option as its table entry's. */
+/** \brief The option names the tool had before it read the parameter table, each the same
+  * option as its table entry's, and `--paper`, the preset SDAUParameters::paper (). */
 const std::vector<tool::ParameterAlias>&
 sdauOptionAliases ()
 {
@@ -76,7 +76,13 @@ sdauOptionAliases ()
       {"--min-part", "min_part_fraction", ""},
       {"--no-orient", "orient_normals", "false"},
   };
-  return aliases;
+  static const std::vector<tool::ParameterAlias> with_preset = [] {
+    std::vector<tool::ParameterAlias> all = aliases;
+    pcl::SDAUParameters defaults, paper = pcl::SDAUParameters::paper ();
+    tool::addPreset ("--paper", defaults.table (), paper.table (), all);
+    return all;
+  }();
+  return with_preset;
 }
 
 // With --batch, -o is a folder and --ply, --skeleton are switches (each input's outputs are

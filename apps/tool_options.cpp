@@ -733,4 +733,16 @@ checkExtension (const std::string& path, const std::vector<std::string>& extensi
          (ext.empty () ? " (no extension)" : " '" + shown (ext) + "'") + " (use " + list + ")";
 }
 
+void
+addPreset (const std::string& option, const pcl::decomp::ParameterTable& defaults,
+           const pcl::decomp::ParameterTable& preset, std::vector<ParameterAlias>& aliases)
+{
+  for (const auto& e : preset.entries ())
+  {
+    const auto* d = defaults.find (e.name);
+    if (!d || d->get () != e.get ())
+      aliases.push_back ({option, e.name, e.get ()});
+  }
+}
+
 } // namespace tool

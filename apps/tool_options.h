@@ -35,6 +35,12 @@ struct ParameterAlias
   std::string value;     ///< "" when the option takes a value; else the value the switch sets
 };
 
+/** \brief Appends to aliases, as switches of the one option (a preset), the entries whose
+  * value in preset differs from defaults (two tables of the same parameter struct). */
+void
+addPreset (const std::string& option, const pcl::decomp::ParameterTable& defaults,
+           const pcl::decomp::ParameterTable& preset, std::vector<ParameterAlias>& aliases);
+
 /** \brief Options and positional arguments of one tool.
   *
   * Register every option with the variable it sets (its current value is the default that -h

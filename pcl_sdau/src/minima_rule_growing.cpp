@@ -39,6 +39,100 @@ minimaRuleBoundary (const std::vector<float>& k2, const std::vector<float>& vari
   return stop;
 }
 
+namespace
+{
+/** Nodes ordered by decreasing curvature (NaN lowest; ties: index). */
+struct CurvatureOrder
+{
+  const std::vector<float>& curvature;
+
+  float
+  value (pcl::index_t v) const
+  {
+    const float c = v < static_cast<pcl::index_t> (curvature.size ()) ? curvature[v] : 0.0f;
+    return std::isfinite (c) ? c : -std::numeric_limits<float>::max ();
+  }
+
+  bool
+  operator() (pcl::index_t a, pcl::index_t b) const
+  {
+    return value (a) != value (b) ? value (a) > value (b) : a < b;
+  }
+
+  /** All n nodes in this order. */
+  pcl::Indices
+  sorted (std::size_t n) const
+  {
+    pcl::Indices nodes (n);
+    for (std::size_t v = 0; v < n; ++v)
+      nodes[v] = static_cast<pcl::index_t> (v);
+    std::sort (nodes.begin (), nodes.end (), *this);
+    return nodes;
+  }
+};
+
+/** The valid seeds, each once, in curvature order. */
+pcl::Indices
+orderedSeeds (const pcl::Indices& seeds, std::size_t n, const CurvatureOrder& higher)
+{
+  pcl::Indices sorted;
+  for (const auto s : seeds)
+    if (s >= 0 && static_cast<std::size_t> (s) < n)
+      sorted.push_back (s);
+  std::sort (sorted.begin (), sorted.end ());
+  sorted.erase (std::unique (sorted.begin (), sorted.end ()), sorted.end ());
+  std::sort (sorted.begin (), sorted.end (), higher);
+  return sorted;
+}
+
+/** The points no region reached: the label of the nearest labelled point along the graph;
+  * components without any labelled point each grow from their own maximum (by_curvature
+  * order), ignoring stops. Returns the new region count. */
+int
+labelUnreached (const pcl::decomp::CsrGraph& graph, const pcl::Indices& by_curvature,
+                std::vector<int>& labels, int count)
+{
+  const std::size_t n = graph.numNodes ();
+  pcl::Indices labelled;
+  bool missing = false;
+  for (std::size_t v = 0; v < n; ++v)
+  {
+    if (labels[v] >= 0)
+      labelled.push_back (static_cast<pcl::index_t> (v));
+    else
+      missing = true;
+  }
+  if (missing && !labelled.empty ())
+  {
+    pcl::decomp::DijkstraSearch search (graph);
+    search.run (labelled);
+    for (std::size_t v = 0; v < n; ++v)
+      if (labels[v] < 0 && search.origin (static_cast<pcl::index_t> (v)) >= 0)
+        labels[v] = labels[search.origin (static_cast<pcl::index_t> (v))];
+  }
+  for (const auto s : by_curvature)
+  {
+    if (labels[s] >= 0)
+      continue;
+    const int region = count++;
+    std::vector<pcl::index_t> stack{s};
+    labels[s] = region;
+    while (!stack.empty ())
+    {
+      const pcl::index_t u = stack.back ();
+      stack.pop_back ();
+      for (pcl::index_t a = graph.begin (u); a < graph.end (u); ++a)
+        if (labels[graph.target (a)] < 0)
+        {
+          labels[graph.target (a)] = region;
+          stack.push_back (graph.target (a));
+        }
+    }
+  }
+  return count;
+}
+} // namespace
+
 int
 growRegions (const pcl::decomp::CsrGraph& graph, const std::vector<float>& curvature,
              const std::vector<char>& stop, const pcl::Indices& seeds, std::vector<int>& labels,
@@ -48,31 +142,13 @@ growRegions (const pcl::decomp::CsrGraph& graph, const std::vector<float>& curva
   labels.assign (n, -1);
   if (n == 0)
     return 0;
-  auto curv = [&] (pcl::index_t v) {
-    const float c = v < static_cast<pcl::index_t> (curvature.size ()) ? curvature[v] : 0.0f;
-    return std::isfinite (c) ? c : -std::numeric_limits<float>::max ();
-  };
-  auto higher = [&] (pcl::index_t a, pcl::index_t b) {
-    return curv (a) != curv (b) ? curv (a) > curv (b) : a < b;
-  };
+  const CurvatureOrder higher{curvature};
   auto isStop = [&] (pcl::index_t v) {
     return v < static_cast<pcl::index_t> (stop.size ()) && stop[v] != 0;
   };
-
-  pcl::Indices sorted_seeds;
-  for (const auto s : seeds)
-    if (s >= 0 && static_cast<std::size_t> (s) < n)
-      sorted_seeds.push_back (s);
-  std::sort (sorted_seeds.begin (), sorted_seeds.end ());
-  sorted_seeds.erase (std::unique (sorted_seeds.begin (), sorted_seeds.end ()),
-                      sorted_seeds.end ());
-  std::sort (sorted_seeds.begin (), sorted_seeds.end (), higher);
-
+  const pcl::Indices sorted_seeds = orderedSeeds (seeds, n, higher);
   // Restart candidates in order of decreasing curvature; a cursor walks it once.
-  pcl::Indices by_curvature (n);
-  for (std::size_t v = 0; v < n; ++v)
-    by_curvature[v] = static_cast<pcl::index_t> (v);
-  std::sort (by_curvature.begin (), by_curvature.end (), higher);
+  const pcl::Indices by_curvature = higher.sorted (n);
   std::size_t cursor = 0;
 
   // The heap is ordered by (path length, node, region). A node's entry is only pushed when it
@@ -124,45 +200,83 @@ growRegions (const pcl::decomp::CsrGraph& graph, const std::vector<float>& curva
     push (0.0, s, count++);
   }
 
-  // Stop points not reached from any region: nearest labelled point along the graph.
-  pcl::Indices labelled;
-  bool missing = false;
-  for (std::size_t v = 0; v < n; ++v)
-  {
-    if (labels[v] >= 0)
-      labelled.push_back (static_cast<pcl::index_t> (v));
-    else
-      missing = true;
-  }
-  if (missing && !labelled.empty ())
-  {
-    pcl::decomp::DijkstraSearch search (graph);
-    search.run (labelled);
-    for (std::size_t v = 0; v < n; ++v)
-      if (labels[v] < 0 && search.origin (static_cast<pcl::index_t> (v)) >= 0)
-        labels[v] = labels[search.origin (static_cast<pcl::index_t> (v))];
-  }
-  // Components made only of stop points: each grows from its own maximum, ignoring stops.
-  for (const auto s : by_curvature)
-  {
-    if (labels[s] >= 0)
-      continue;
-    const int region = count++;
-    std::vector<pcl::index_t> stack{s};
-    labels[s] = region;
-    while (!stack.empty ())
-    {
-      const pcl::index_t u = stack.back ();
-      stack.pop_back ();
-      for (pcl::index_t a = graph.begin (u); a < graph.end (u); ++a)
-        if (labels[graph.target (a)] < 0)
+  return labelUnreached (graph, by_curvature, labels, count);
+}
+
+int
+growRegionsSeedBySeed (const pcl::PointCloud<pcl::PointXYZ>& points,
+                       const pcl::decomp::CsrGraph& graph, const std::vector<float>& curvature,
+                       const std::vector<char>& stop, const std::vector<float>& variation_variance,
+                       double variation_threshold, double seed_radius, const pcl::Indices& markers,
+                       std::vector<int>& labels)
+{
+  const std::size_t n = graph.numNodes ();
+  labels.assign (n, -1);
+  if (n == 0)
+    return 0;
+  const CurvatureOrder higher{curvature};
+  auto grows = [&] (pcl::index_t v) {
+    return labels[v] < 0 && !(v < static_cast<pcl::index_t> (stop.size ()) && stop[v] != 0);
+  };
+  // Breadth first from the seed through the points that grow; a region is done before the
+  // next starts, so the order inside it does not matter.
+  std::vector<pcl::index_t> queue;
+  auto flood = [&] (pcl::index_t seed, int region) {
+    queue.assign (1, seed);
+    labels[seed] = region;
+    for (std::size_t q = 0; q < queue.size (); ++q)
+      for (pcl::index_t a = graph.begin (queue[q]); a < graph.end (queue[q]); ++a)
+      {
+        const pcl::index_t v = graph.target (a);
+        if (grows (v))
         {
-          labels[graph.target (a)] = region;
-          stack.push_back (graph.target (a));
+          labels[v] = region;
+          queue.push_back (v);
         }
+      }
+  };
+  // The marker's neighbours: the points within seed_radius reached through the graph.
+  std::vector<char> in_ball (n, 0);
+  std::vector<pcl::index_t> ball;
+  auto seedNear = [&] (pcl::index_t marker) {
+    const Eigen::Vector3f centre = points[marker].getVector3fMap ();
+    const auto r2 = static_cast<float> (seed_radius * seed_radius);
+    ball.assign (1, marker);
+    in_ball[marker] = 1;
+    pcl::index_t best = -1;
+    for (std::size_t q = 0; q < ball.size (); ++q)
+    {
+      const pcl::index_t u = ball[q];
+      const bool smooth = variation_variance.empty () || variation_variance[u] < variation_threshold;
+      if (grows (u) && smooth && (best < 0 || higher (u, best)))
+        best = u;
+      for (pcl::index_t a = graph.begin (u); a < graph.end (u); ++a)
+      {
+        const pcl::index_t v = graph.target (a);
+        if (!in_ball[v] && (points[v].getVector3fMap () - centre).squaredNorm () <= r2)
+        {
+          in_ball[v] = 1;
+          ball.push_back (v);
+        }
+      }
     }
+    for (const auto v : ball)
+      in_ball[v] = 0;
+    return best;
+  };
+
+  int count = 0;
+  for (const auto marker : orderedSeeds (markers, n, higher))
+  {
+    const pcl::index_t seed = seedNear (marker);
+    if (seed >= 0)
+      flood (seed, count++);
   }
-  return count;
+  const pcl::Indices by_curvature = higher.sorted (n);
+  for (const auto v : by_curvature)
+    if (grows (v))
+      flood (v, count++);
+  return labelUnreached (graph, by_curvature, labels, count);
 }
 
 Growth
@@ -191,7 +305,9 @@ growParts (const pcl::PointCloud<pcl::PointXYZ>& points, const pcl::decomp::CsrG
                                          std::sqrt (static_cast<float> (noise.level)));
   growth.threshold = threshold;
   const double unit =
-      spacing * std::sqrt (std::max (1.0, static_cast<double> (n) / par.growing.unit_points));
+      par.growing.unit_points > 0.0
+          ? spacing * std::sqrt (std::max (1.0, static_cast<double> (n) / par.growing.unit_points))
+          : spacing;
   const double max_depth = par.growing.max_concave_depth;
   if (par.growing.fold_angle > 0.0 && !noise.heavy)
   {
@@ -204,6 +320,13 @@ growParts (const pcl::PointCloud<pcl::PointXYZ>& points, const pcl::decomp::CsrG
   }
   const std::vector<char> stop = minimaRuleBoundary (
       k2, surface.variation, unit, threshold, par.growing.variation_threshold, growth.concave);
+  if (par.growing.seed_by_seed)
+  {
+    growRegionsSeedBySeed (points, graph, mean, stop, surface.variation_variance,
+                           par.growing.variation_threshold, par.markers.marker_distance * spacing,
+                           markers, growth.labels);
+    return growth;
+  }
   if (!(par.growing.concave_penalty > 0.0))
   {
     growRegions (graph, mean, stop, markers, growth.labels);

@@ -45,11 +45,13 @@ SDAUParameters::table ()
              "kNN arcs longer than this are dropped; 0: automatic (neighbour_radius_factor)");
   t.addReal ("graph.neighbour_radius_factor", graph.neighbour_radius_factor, 0.0, inf, "",
              "automatic bound: arcs longer than this many times the median kNN radius are "
-             "dropped, which keeps parts that touch only through sparse points apart")
-      .exclusive (true);
+             "dropped, which keeps parts that touch only through sparse points apart; 0: no bound");
 
   t.addBoolean ("normals.orient_normals", normals.orient_normals,
                 "orient the normals outward (false only for supplied normals already outward)");
+  t.addBoolean ("normals.repair_orientation", normals.repair_orientation,
+                "repair the patches a wrong arc of the orientation tree flips (false: the tree "
+                "alone, the paper)");
   t.addReal ("normals.patch_cosine", normals.patch_cosine, 0.0, 1.0, "",
              "orientation repair: points join a patch through arcs whose mirrored |cos| "
              "reaches this");
@@ -102,7 +104,8 @@ SDAUParameters::table ()
       .exclusive (true);
   t.addReal ("growing.unit_points", growing.unit_points, 1.0, inf, "points",
              "above this many points curvature is measured in the spacing the surface would "
-             "have at this count, so a crease stays concave as the density grows");
+             "have at this count, so a crease stays concave as the density grows")
+      .allow (0.0, "always the spacing (the paper)");
   t.addReal ("growing.variation_threshold", growing.variation_threshold, 0.0, inf, "",
              "normal-variation constraint k_th: growth stops where k_p exceeds it (k_p is at "
              "most 1/3, so the default 0.34 is off)")
@@ -111,6 +114,10 @@ SDAUParameters::table ()
              "an arc whose normals turn towards each other by more than this makes its ends the "
              "deepest concave points (off under heavy noise); 0: off")
       .exclusive (false, true);
+  t.addBoolean ("growing.seed_by_seed", growing.seed_by_seed,
+                "the paper's growth: one seed at a time, from the point of highest curvature "
+                "within D_th of each marker whose V_kp is below k_th, hard stop and restarts "
+                "(concave_penalty unused); false: all seeds at once");
 
   t.addReal ("merging.merge_concave_fraction", merging.merge_concave_fraction, 0.0, 1.0, "",
              "adjacent parts merge while the concave share of their boundary arcs is below "
@@ -238,6 +245,25 @@ SDAUParameters::table ()
                 "threads for the per-point steps (the result does not depend on them); 0: "
                 "automatic");
   return t;
+}
+
+SDAUParameters
+SDAUParameters::paper ()
+{
+  SDAUParameters p;
+  p.graph.neighbour_radius_factor = 0.0;
+  p.normals.repair_orientation = false;
+  p.markers.marker_source = MarkerSource::CONTOUR;
+  p.growing.noise_factor = 0.0;
+  p.growing.concave_penalty = 0.0;
+  p.growing.unit_points = 0.0;
+  p.growing.variation_threshold = kPaperVariationThreshold;
+  p.growing.fold_angle = 0.0;
+  p.growing.seed_by_seed = true;
+  p.merging.merge_concave_fraction = 0.0;
+  p.merging.min_part_fraction = 0.0;
+  p.noise.heavy_noise_level = 1.0;
+  return p;
 }
 
 std::string

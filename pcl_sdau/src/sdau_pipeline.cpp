@@ -67,9 +67,13 @@ orientedNormals (const PipelineInput& in, const std::vector<pcl::Indices>& neigh
     normals = in.normals;
   else
     estimateNormals (in.points, neighbourhoods, threads, normals);
-  if (par.normals.orient_normals || in.normals.empty ())
+  if (!par.normals.orient_normals && !in.normals.empty ())
+    return;
+  if (par.normals.repair_orientation)
     detail::orientNormalsOutward (in.points, graph, normals, par.normals,
                                   par.noise.rise_threshold * noise.thickness, threads);
+  else
+    detail::orientNormalsOutward (in.points, graph, normals, threads);
 }
 // Steps 5 to 7, unless the caller gave the markers.
 detail::MarkerSet

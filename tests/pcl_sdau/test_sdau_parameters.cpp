@@ -13,6 +13,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <set>
@@ -216,4 +217,72 @@ TEST (SDAUParameters, ARunIsReproducibleFromItsPrintout)
   second.setInputCloud (shape.cloud);
   second.segment (parts);
   EXPECT_EQ (second.getPointLabels (), first.getPointLabels ());
+}
+
+namespace
+{
+/** The names of the parameters whose printed values differ between two tables. */
+std::set<std::string>
+differences (const Table& a, const Table& b)
+{
+  std::set<std::string> names;
+  for (const auto& e : a.entries ())
+    if (b.find (e.name)->get () != e.get ())
+      names.insert (e.name);
+  return names;
+}
+} // namespace
+
+TEST (SDAUParameters, PaperPresetDiffersInTheListedFields)
+{
+  pcl::SDAUParameters defaults, paper = pcl::SDAUParameters::paper ();
+  // docs/PAPERS.md, SDAU, "The preset".
+  const std::set<std::string> listed = {
+      "graph.neighbour_radius_factor", "normals.repair_orientation", "markers.marker_source",
+      "growing.noise_factor",          "growing.concave_penalty",    "growing.unit_points",
+      "growing.variation_threshold",   "growing.fold_angle",         "growing.seed_by_seed",
+      "merging.merge_concave_fraction", "merging.min_part_fraction", "noise.heavy_noise_level"};
+  EXPECT_EQ (differences (defaults.table (), paper.table ()), listed);
+  EXPECT_EQ (paper.table ().validate (), "");
+  // The normal-variation constraint is in effect: k_p reaches 1/3 at most.
+  EXPECT_LT (paper.growing.variation_threshold, 1.0 / 3.0);
+  pcl::SDAUSegmentation<pcl::PointXYZ> sdau;
+  sdau.setNumberOfThreads (2);
+  sdau.setPaperDefaults ();
+  pcl::SDAUParameters set = sdau.getParameters ();
+  EXPECT_EQ (differences (set.table (), paper.table ()), std::set<std::string>{"run.threads"});
+}
+
+TEST (SDAUParameters, PaperPresetLabelsEveryPointOnceAndDiffersFromTheDefault)
+{
+  // A star and a table built from parts: the paper's growth labels every point once, is
+  // deterministic and the same on 1 and 2 threads, and (no merging, one seed per smooth
+  // piece) does not give the default's labels.
+  for (const auto& parts : {sdau_test::starParts (), sdau_test::tableParts ()})
+  {
+    const auto shape = sdau_test::sampleUnion (parts, 3000);
+    std::vector<int> labels[2];
+    for (const unsigned threads : {1u, 2u})
+    {
+      pcl::SDAUSegmentation<pcl::PointXYZ> sdau;
+      sdau.setPaperDefaults ();
+      sdau.setNumberOfThreads (threads);
+      sdau.setInputCloud (shape.cloud);
+      std::vector<pcl::PointIndices> found;
+      sdau.segment (found);
+      ASSERT_FALSE (found.empty ());
+      std::vector<int> seen (shape.cloud->size (), 0);
+      for (const auto& p : found)
+        for (const auto i : p.indices)
+          ++seen[i];
+      EXPECT_EQ (std::count (seen.begin (), seen.end (), 1), static_cast<long> (seen.size ()));
+      labels[threads - 1] = sdau.getPointLabels ();
+    }
+    EXPECT_EQ (labels[0], labels[1]);
+    pcl::SDAUSegmentation<pcl::PointXYZ> improved;
+    improved.setInputCloud (shape.cloud);
+    std::vector<pcl::PointIndices> found;
+    improved.segment (found);
+    EXPECT_NE (improved.getPointLabels (), labels[0]);
+  }
 }

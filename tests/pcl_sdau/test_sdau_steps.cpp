@@ -437,6 +437,69 @@ TEST (SDAUSteps, GrowingStopsAtConcavePointsAndRestarts)
   EXPECT_EQ (mergeSmallRegions (graph, 3, small), 1);
 }
 
+TEST (SDAUSteps, SeedBySeedGrowthIsThePapers)
+{
+  // Points 0..11 on a line, 1 apart, a path graph (the arc 6-7 weighs 1.5); a stop point at 6.
+  pcl::PointCloud<pcl::PointXYZ> points;
+  std::vector<pcl::decomp::WeightedArc> arcs;
+  for (int i = 0; i < 12; ++i)
+  {
+    points.push_back (pcl::PointXYZ (float (i), 0.0f, 0.0f));
+    if (i + 1 < 12)
+      arcs.push_back ({i, i + 1, i == 6 ? 1.5 : 1.0});
+  }
+  const pcl::decomp::CsrGraph graph (12, arcs, true);
+  std::vector<char> stop (12, 0);
+  stop[6] = 1;
+  std::vector<float> curvature (12, 0.0f), vkp (12, 0.0f);
+  curvature[2] = 3.0f;  // within 2 of marker 0: its seed
+  curvature[10] = 2.0f; // the restart beyond the stop point
+  std::vector<int> labels;
+  // Two markers on one smooth piece give one region (all at once would give two); the
+  // stop point joins no region and takes its nearest labelled neighbour's label (5's).
+  EXPECT_EQ (growRegionsSeedBySeed (points, graph, curvature, stop, vkp, 0.1, 2.0, {0, 4}, labels), 2);
+  EXPECT_EQ (labels, (std::vector<int>{0, 0, 0, 0, 0, 0, 0, 1, 1, 1, 1, 1}));
+  std::vector<int> at_once;
+  EXPECT_EQ (growRegions (graph, curvature, stop, {0, 4}, at_once), 3);
+
+  // The seed is the highest-curvature neighbour: marker 5's ball of radius 2 reaches 7
+  // across the stop point 6 (it is walked through the graph, stops included), so with 7 the
+  // highest the marker grows the right piece first (label 0) and the left comes from a
+  // restart (label 1).
+  curvature.assign (12, 0.0f);
+  curvature[7] = 3.0f;
+  EXPECT_EQ (growRegionsSeedBySeed (points, graph, curvature, stop, vkp, 0.1, 2.0, {5}, labels), 2);
+  EXPECT_EQ (labels[11], 0);
+  EXPECT_EQ (labels[0], 1);
+  // ... with a radius of 0.5 the ball holds marker 5 alone, which seeds the left piece.
+  EXPECT_EQ (growRegionsSeedBySeed (points, graph, curvature, stop, vkp, 0.1, 0.5, {5}, labels), 2);
+  EXPECT_EQ (labels[0], 0);
+  EXPECT_EQ (labels[11], 1);
+  // A neighbour seeds only where V_kp is below k_th: with V_kp high on 7 the seed is on the
+  // left of the stop point again.
+  vkp[7] = 0.5f;
+  EXPECT_EQ (growRegionsSeedBySeed (points, graph, curvature, stop, vkp, 0.1, 2.0, {5}, labels), 2);
+  EXPECT_EQ (labels[0], 0);
+  EXPECT_EQ (labels[11], 1);
+  // Markers 0 and 9, one per piece, number the regions in their order; with V_kp high on
+  // all of marker 0's ball (0, 1, 2) it seeds nothing and the left piece is a restart.
+  curvature.assign (12, 0.0f);
+  vkp.assign (12, 0.0f);
+  EXPECT_EQ (growRegionsSeedBySeed (points, graph, curvature, stop, vkp, 0.1, 2.0, {0, 9}, labels), 2);
+  EXPECT_EQ (labels[0], 0);
+  EXPECT_EQ (labels[11], 1);
+  for (const int v : {0, 1, 2})
+    vkp[v] = 0.5f;
+  EXPECT_EQ (growRegionsSeedBySeed (points, graph, curvature, stop, vkp, 0.1, 2.0, {0, 9}, labels), 2);
+  EXPECT_EQ (labels[0], 1);
+  EXPECT_EQ (labels[11], 0);
+
+  // Stop points that no region reaches from either side form their own region.
+  std::vector<char> all_stop (12, 1);
+  EXPECT_EQ (growRegionsSeedBySeed (points, graph, curvature, all_stop, {}, 0.1, 2.0, {0}, labels), 1);
+  EXPECT_EQ (labels, std::vector<int> (12, 0));
+}
+
 namespace
 {
 // Two sheets z = slope * |x| (a valley, normals up: a concave crease along x = 0) or

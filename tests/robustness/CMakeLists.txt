@@ -115,7 +115,9 @@ endforeach()
 foreach(app_method "mesh_decompose|--method,fuzzy|--paper|clustering.farthest_pair = true"
                    "mesh_decompose|--method,critical|--paper|root.root_flood = false"
                    "mesh_decompose|--method,critical|--paper,--root-flood,true|root.root_flood = true"
-                   "mesh_control_skeleton||--paper|distances.component_distances = true")
+                   "mesh_control_skeleton||--paper|distances.component_distances = true"
+                   "pcl_sdau_segment||--paper|growing.seed_by_seed = true"
+                   "pcl_sdau_segment||--paper,--seed-by-seed,false|growing.seed_by_seed = false")
   string(REPLACE "|" ";" fields "${app_method}")
   list(GET fields 0 app)
   list(GET fields 1 base)

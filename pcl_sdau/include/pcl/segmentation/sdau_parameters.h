@@ -48,7 +48,8 @@ struct SDAUParameters
     int neighbours = 0;
     /// kNN arcs longer than this are dropped (spacings); 0: automatic (neighbour_radius_factor).
     double max_neighbour_distance = 0.0;
-    /// Automatic bound: arcs longer than this many times the median kNN radius are dropped.
+    /// Automatic bound: arcs longer than this many times the median kNN radius are dropped;
+    /// 0: no bound (the paper).
     double neighbour_radius_factor = 3.0;
   } graph;
 
@@ -57,6 +58,10 @@ struct SDAUParameters
   {
     /// Orient the normals outward; false only for supplied normals already outward.
     bool orient_normals = true;
+    /// Repair the patches a wrong arc of the orientation tree flips (neighbour majority, then
+    /// patches signed by the convex hull; sdau/detail/normal_orientation.h); false: the tree
+    /// alone (Hoppe et al.), as the paper.
+    bool repair_orientation = true;
     /// Points join a patch through arcs whose mirrored |cos| reaches this.
     double patch_cosine = 0.9;
     /// A patch holds the points within this many arcs of its first point.
@@ -104,7 +109,8 @@ struct SDAUParameters
     /// Concave depth -k2 s / threshold is capped here (also the depth given to folds).
     double max_concave_depth = 10.0;
     /// Above this many points the curvature unit is the spacing the surface would have at
-    /// this count, so a crease stays concave as the density grows (points).
+    /// this count, so a crease stays concave as the density grows (points); 0: always the
+    /// spacing (the paper).
     double unit_points = 1e5;
     /// Normal-variation constraint k_th: growth stops where k_p exceeds it; above 1/3 (the
     /// largest k_p) it is off.
@@ -112,6 +118,10 @@ struct SDAUParameters
     /// Sharp concave folds: an arc whose normals turn towards each other by more than this
     /// makes its ends the deepest concave points (degrees); 0: off; off under heavy noise.
     double fold_angle = 40.0;
+    /// The paper's growth, one seed at a time from the point of highest curvature within
+    /// D_th of each marker whose V_kp is below k_th, with the hard stop and restarts
+    /// (concave_penalty is then not used); false: all seeds at once.
+    bool seed_by_seed = false;
   } growing;
 
   /** \brief Merging of the grown regions. */
@@ -255,6 +265,21 @@ struct SDAUParameters
   /** \brief The smallest part kept of n points: merging.min_part_fraction of them, at least 1. */
   std::size_t
   minPartPoints (std::size_t n) const;
+
+  /** \brief The published algorithm (Ning et al., every step as printed): contour markers
+    * from the representative plane only, the orientation tree without repair, a kNN graph
+    * without a distance bound, the curvature in the spacing at every density, a fixed
+    * concavity threshold, the normal-variation constraint in effect (k_th = kPaperVariationThreshold),
+    * seed-by-seed growth with the hard stop and restarts, no folds, no merging, no
+    * heavy-noise rules. What the paper leaves open keeps its default; docs/PAPERS.md lists
+    * every choice and every difference with its measured effect. */
+  static SDAUParameters
+  paper ();
+
+  /** \brief k_th of the paper preset. The paper gives no value; k_p is 0 on a plane and
+    * 1/3 at most, and this bound lets growth through smooth bends and stops it on creases
+    * and corners (docs/PAPERS.md: how it was chosen, and the range tried). */
+  static constexpr double kPaperVariationThreshold = 0.1;
 
   /** \brief A table bound to this struct (it must not outlive it). */
   pcl::decomp::ParameterTable

@@ -112,6 +112,17 @@ public:
   const SDAUParameters&
   getParameters () const { return parameters_; }
 
+  /** \brief The published algorithm as printed (SDAUParameters::paper ()); the run settings
+    * (threads, resolution) are kept. */
+  void
+  setPaperDefaults ()
+  {
+    SDAUParameters paper = SDAUParameters::paper ();
+    paper.run = parameters_.run;
+    paper.resolution = parameters_.resolution;
+    parameters_ = paper;
+  }
+
   /** \brief Search method for the kNN graph. Without one (the default, or after a null
     * pointer) the class searches its work points itself (sdau::detail::nearestNeighbours:
     * exact, ties by index, several times faster than a pcl::search::KdTree, whose ties may be
@@ -145,6 +156,16 @@ public:
 
   bool
   getOrientNormals () const { return parameters_.normals.orient_normals; }
+
+  /** \brief normals.repair_orientation (false: the orientation tree alone, the paper) */
+  void
+  setRepairOrientation (bool repair)
+  {
+    set ("setRepairOrientation", "repair_orientation", [repair] (SDAUParameters& p) { p.normals.repair_orientation = repair; });
+  }
+
+  bool
+  getRepairOrientation () const { return parameters_.normals.repair_orientation; }
 
   /** \brief graph.neighbours (0: automatic). A given k above n - 1 (what n points can give)
     * or above sdau::kMaxNeighbours (a neighbourhood that is still local; the graph costs about
@@ -397,6 +418,17 @@ public:
 
   double
   getVariationThreshold () const { return parameters_.growing.variation_threshold; }
+
+  /** \brief growing.seed_by_seed: the paper's growth, one seed at a time from the point of
+    * highest curvature within D_th of each marker (V_kp below k_th), hard stop and restarts */
+  void
+  setSeedBySeed (bool sequential)
+  {
+    set ("setSeedBySeed", "seed_by_seed", [sequential] (SDAUParameters& p) { p.growing.seed_by_seed = sequential; });
+  }
+
+  bool
+  getSeedBySeed () const { return parameters_.growing.seed_by_seed; }
 
   /** \brief merging.merge_concave_fraction */
   void

@@ -7,6 +7,8 @@
 #include <pcl/segmentation/sdau/detail/heavy_noise.h>
 #include <pcl/segmentation/sdau/impl/surface_estimate.h>
 #include <pcl/segmentation/sdau_parameters.h>
+#include <pcl/point_cloud.h>
+#include <pcl/point_types.h>
 #include <pcl/types.h>
 
 #include <vector>
@@ -65,6 +67,36 @@ growRegions (const pcl::decomp::CsrGraph& graph, const std::vector<float>& curva
              const std::vector<char>& stop, const pcl::Indices& seeds, std::vector<int>& labels,
              const std::vector<float>& node_cost = {});
 
+/** \brief The paper's region growing (SDAU step 8 as printed): one region at a time.
+  *
+  * Markers are taken in order of decreasing curvature (ties: index). A marker's seed is the
+  * point of highest curvature among its neighbours, the points within seed_radius of it
+  * (Euclidean) reached through the graph, that are unlabelled, do not stop growth and whose
+  * neighbourhood varies little (V_kp below variation_threshold); a marker without such a
+  * neighbour seeds nothing. A region takes every unlabelled point it reaches through points
+  * that do not stop growth (a stop point does not join), before the next marker is taken,
+  * so two markers on one smooth part give one region. Then growth restarts from the
+  * unlabelled non-stop point of maximum curvature until only stop points are left; those
+  * take the label of the nearest labelled point along the graph, as in growRegions.
+  * O((n + m) log n) and the markers' balls.
+  * \param[in] points the node positions
+  * \param[in] graph neighbourhood graph (arc weight = length)
+  * \param[in] curvature per node, orders markers, seeds and restarts (NaN lowest)
+  * \param[in] stop per node, 1 where growth stops (minimaRuleBoundary)
+  * \param[in] variation_variance V_kp per node (empty: no seed test)
+  * \param[in] variation_threshold k_th, the bound on the seed's V_kp
+  * \param[in] seed_radius the marker's neighbourhood (D_th, a length)
+  * \param[in] markers marker nodes (duplicates ignored)
+  * \param[out] labels one region per node, 0..count-1
+  * \return the number of regions
+  */
+int
+growRegionsSeedBySeed (const pcl::PointCloud<pcl::PointXYZ>& points,
+                       const pcl::decomp::CsrGraph& graph, const std::vector<float>& curvature,
+                       const std::vector<char>& stop, const std::vector<float>& variation_variance,
+                       double variation_threshold, double seed_radius, const pcl::Indices& markers,
+                       std::vector<int>& labels);
+
 /** \brief The regions SDAU step 8 grows, and what the merging needs of it. */
 struct Growth
 {
@@ -88,7 +120,9 @@ struct Growth
   * everywhere). The soft minima rule (growing.concave_penalty > 0) makes crossing a concave
   * crease cost in proportion to its depth; under heavy noise, markers trapped by
   * noise-concave points around them are reseeded (reseedTrappedMarkers) and the growth runs
-  * again. Without the penalty, the paper's hard stop with restarts.
+  * again. Without the penalty, the hard stop with restarts: all seeds at once (growRegions)
+  * or, with growing.seed_by_seed, the paper's one seed at a time (growRegionsSeedBySeed,
+  * seeds within markers.marker_distance of each marker).
   * \param[in] points the cloud
   * \param[in] graph its kNN graph
   * \param[in] spacing the mean point spacing
