@@ -187,9 +187,10 @@ segmentCloud (const Settings& s, bool threads_given, const std::string& input, c
   const pcl::SDAUStageTimings& t = sdau.getStageTimings ();
   if (!batch_job)
   {
-    print_info ("%zu parts from %zu markers; spacing %g; concavity threshold %g; noise level %g "
-                "(median k_p); fits on %d neighbours\n",
-                parts.size (), sdau.getMarkers ().size (), sdau.getSpacing (),
+    print_info ("%zu parts from %zu markers (%zu contour points, %zu hull points); spacing %g; "
+                "concavity threshold %g; noise level %g (median k_p); fits on %d neighbours\n",
+                parts.size (), sdau.getMarkers ().size (), sdau.getContourPoints ().size (),
+                sdau.getHullPoints ().size (), sdau.getSpacing (),
                 sdau.getUsedConcavityThreshold (), sdau.getNoiseLevel (), sdau.getFitNeighbours ());
     print_info ("Timings (ms): knn %.1f  normals %.1f  curvature %.1f  contour %.1f  hull %.1f  "
                 "clustering %.1f  geodesic markers %.1f  growing %.1f  merging %.1f  total %.1f\n",

@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
-# The papers' experiments for the two mesh methods (docs/PAPERS.md) and the paper rows of
+# The papers' experiments (docs/PAPERS.md) and the paper rows of
 # docs/BENCHMARKS.md, from a Release build, run from the repository root:
 #
 #   scripts/paper_experiments.sh [--build build] [--psb ../shared/psb] [--out DIR] [--jobs 2]
-#                                [--only bench,ablation,critical,fuzzy] [--docs docs/paper]
+#                                [--only bench,ablation,critical,fuzzy,sdau] [--docs docs/paper]
 #                                [--ablation-rows N]
 #
 # bench:    every PSB dev mesh with the default and the paper preset (both methods); tables
@@ -17,13 +17,16 @@
 # fuzzy:    Katz-Tal: G(k) (Fig. 6), a binary split and its fuzzy region, a hierarchy
 #           (Fig. 4), a posed control skeleton (Fig. 11); tables OUT/tables/fuzzy_*.md and
 #           pictures.
+# sdau:     SDAU Table 1 (points, contour points, hull points, markers, the time of each stage)
+#           on 10k-point clouds of PSB shapes like the paper's (ant 81, table 141, four-legged
+#           animal 381, vase 361, hand 181), paper preset and default; OUT/tables/sdau_table1.md.
 # Segmentations are cached per configuration (kept while the tool, its library and the
 # options are unchanged; OUT defaults to BUILD/paper_experiments). Pictures come from the
 # viewers' --screenshot mode under xvfb-run, reduced to 64 colours, and are copied to --docs
 # when given. Times are CPU seconds on a shared machine.
 set -euo pipefail
 
-build=build psb=../shared/psb out= jobs=2 only=bench,ablation,critical,fuzzy docs= rows=99
+build=build psb=../shared/psb out= jobs=2 only=bench,ablation,critical,fuzzy,sdau docs= rows=99
 while [[ $# -gt 0 ]]; do
   case $1 in
     --build) build=$2; shift 2 ;;
@@ -33,7 +36,7 @@ while [[ $# -gt 0 ]]; do
     --only) only=$2; shift 2 ;;
     --docs) docs=$2; shift 2 ;;
     --ablation-rows) rows=$2; shift 2 ;;
-    -h|--help) sed -n '2,23p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,26p' "$0"; exit 0 ;;
     *) echo "unknown option $1" >&2; exit 1 ;;
   esac
 done
@@ -362,6 +365,35 @@ EOF
   "$skeleton" "$psb/off/384.off" -o "$prefix" --paper --pose "$out/work/pose_384.txt" --posed "${prefix}_posed.off" >/dev/null 2>&1
   picture fuzzy_skeleton_rest_384 "$psb/off/384.off" --seg "${prefix}_joints.seg"
   picture fuzzy_skeleton_posed_384 "${prefix}_posed.off" --seg "${prefix}_joints.seg"
+fi
+# ---- sdau: Table 1 -------------------------------------------------------------------------
+if wants sdau; then
+  clouds=$out/work/clouds
+  sdau=$build/apps/pcl_sdau_segment
+  [[ -s $clouds/381.pcd ]] || "$build/apps/psb_sample_clouds" "$psb/off" "$clouds" --ids 81,141,181,361,381 >/dev/null
+  "$PY" - "$sdau" "$clouds" "$out/work" > "$out/tables/sdau_table1.md" <<'EOF'
+import re, subprocess, sys
+sdau, clouds, work = sys.argv[1:4]
+stages = ['knn', 'normals', 'curvature', 'contour', 'hull', 'clustering', 'geodesic markers',
+          'growing', 'merging', 'total']
+print('| model | preset | points | contour points | hull points | markers | parts | ' +
+      ' | '.join(s.replace('knn', 'kNN') + ' ms' for s in stages) + ' |')
+print('|---' * (7 + len(stages)) + '|')
+for model in ['81', '141', '381', '361', '181']:
+    for preset in ['paper', 'default']:
+        runs = []
+        for _ in range(3):  # best of 3 by total time, one thread
+            command = [sdau, f'{clouds}/{model}.pcd', '-o', f'{work}/sdau_{model}.pcd', '--threads', '1']
+            text = subprocess.run(command + (['--paper'] if preset == 'paper' else []),
+                                  capture_output=True, text=True, check=True).stdout
+            counts = re.search(r'(\d+) parts from (\d+) markers \((\d+) contour points, (\d+) hull points\)', text)
+            times = re.search(r'Timings \(ms\): (.*)', text).group(1)
+            ms = {k: float(v) for k, v in re.findall(r'([a-z]+(?: [a-z]+)?) ([0-9.]+)', times)}
+            points = re.search(r': (\d+) points in', text).group(1)
+            runs.append((ms['total'], [points, counts.group(3), counts.group(4), counts.group(2),
+                                       counts.group(1)] + ['%.1f' % ms[k] for k in stages]))
+        print(f'| {model} | {preset} | ' + ' | '.join(min(runs)[1]) + ' |')
+EOF
 fi
 # ---- ablation (last: the longest part) ------------------------------------------------------
 if wants ablation; then

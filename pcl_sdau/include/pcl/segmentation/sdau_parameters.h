@@ -279,7 +279,7 @@ struct SDAUParameters
   /** \brief k_th of the paper preset. The paper gives no value; k_p is 0 on a plane and
     * 1/3 at most, and this bound lets growth through smooth bends and stops it on creases
     * and corners (docs/PAPERS.md: how it was chosen, and the range tried). */
-  static constexpr double kPaperVariationThreshold = 0.1;
+  static constexpr double kPaperVariationThreshold = 0.2;
 
   /** \brief A table bound to this struct (it must not outlive it). */
   pcl::decomp::ParameterTable

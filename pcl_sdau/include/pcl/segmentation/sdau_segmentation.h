@@ -60,6 +60,13 @@ namespace pcl
   *  - adjacent regions whose shared boundary is not concave are merged, and regions
   *    below a minimum size are folded into their neighbours (sdau/detail/region_merging.h).
   *
+  * The published algorithm is a preset, SDAUParameters::paper () (setPaperDefaults (),
+  * `--paper` in pcl_sdau_segment): contour markers only, the orientation tree without repair,
+  * no kNN distance bound, the curvature in the spacing at every density, a fixed concavity
+  * threshold, the normal-variation constraint in effect, seed-by-seed growth with the hard
+  * stop and restarts, none of the steps above. docs/PAPERS.md lists every difference with
+  * its measured effect and the choices where the paper is open.
+  *
   * Scale parameters are multiples of the mean point spacing s (the mean distance to the
   * nearest distinct neighbour), so the defaults do not depend on the unit or the density.
   *
