@@ -394,6 +394,30 @@ for model in ['81', '141', '381', '361', '181']:
                                        counts.group(1)] + ['%.1f' % ms[k] for k in stages]))
         print(f'| {model} | {preset} | ' + ' | '.join(min(runs)[1]) + ' |')
 EOF
+  # Pictures: the four-legged animal as the preset and the default decompose it (markers
+  # shown), and the default's skeleton stages.
+  cloud_viewer=$build/apps/sdau_viewer
+  if command -v xvfb-run >/dev/null && [[ -x $cloud_viewer ]]; then
+    for preset in paper default; do
+      flag=; [[ $preset == paper ]] && flag=--paper
+      "$sdau" "$clouds/381.pcd" -o "$out/work/sdau_381_$preset.pcd" $flag -q
+    done
+    shoot () {
+      local name=$1 png=$out/png/$1.png; shift
+      xvfb-run -a -s "-screen 0 800x600x24" "$cloud_viewer" "$@" --size 320,240 --screenshot "$png" >/dev/null 2>&1 ||
+        { echo "screenshot failed: $name" >&2; return 0; }
+      "$PY" -c "import sys; from PIL import Image; Image.open(sys.argv[1]).convert('RGB').quantize(64).save(sys.argv[1], optimize=True)" "$png" 2>/dev/null || true
+      [[ -n $docs ]] && cp "$png" "$docs/"
+      return 0
+    }
+    shoot sdau_paper_381 "$out/work/sdau_381_paper.pcd" --labels --show markers
+    shoot sdau_default_381 "$out/work/sdau_381_default.pcd" --labels --show markers
+    for stage in initial contracted smoothed simplified; do
+      shoot "sdau_skeleton_${stage}_381" "$out/work/sdau_381_default.pcd" --labels --show "skeleton=$stage"
+    done
+  else
+    echo "no xvfb-run or sdau_viewer: SDAU pictures skipped" >&2
+  fi
 fi
 # ---- ablation (last: the longest part) ------------------------------------------------------
 if wants ablation; then

@@ -401,7 +401,8 @@ main (int argc, char** argv)
   if (pcl::console::find_switch (argc, argv, "--list-options"))
   {
     pcl::SDAUParameters parameters;
-    for (const auto& entry : parameters.table ().entries ())
+    const pcl::decomp::ParameterTable table = parameters.table (); // outlives the loop
+    for (const auto& entry : table.entries ())
       std::printf ("%s\n", entry.leaf ().c_str ());
     return 0;
   }
