@@ -156,7 +156,7 @@ SDAUParameters::table ()
              "adaptive scale: the fits hold at most this many times (k + 1) points");
   t.addReal ("noise.heavy_noise_level", noise.heavy_noise_level, 0.0, 1.0, "",
              "median normal variation k_p above which the cloud is heavily noisy and the noise "
-             "group acts (noise sigma near the spacing)");
+             "group acts (noise sigma near the spacing); k_p is at most 1/3, so 1 is never");
   t.addInteger ("noise.noise_neighbours", noise.noise_neighbours, 0, 100, "",
                 "normals and the cubic fit use this many times (k + 1) neighbours; <= 1: off");
   t.addReal ("noise.rise_threshold", noise.rise_threshold, 0.0, inf, "thicknesses",
