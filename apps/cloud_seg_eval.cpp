@@ -105,7 +105,7 @@ main (int argc, char** argv)
   std::vector<seg_eval::ModelScores> models;
   int missing = 0;
   tool::Progress progress ("cloud_seg_eval", !cli.quiet ());
-  for (const int id : ids)
+  for (const int& id : ids) // a reference: &id is its position in ids
   {
     const tool::ItemDone done (progress, static_cast<std::size_t> (&id - ids.data ()) + 1, ids.size (), "clouds");
     const std::string name = std::to_string (id);

@@ -67,7 +67,7 @@ main (int argc, char** argv)
   pcl::console::TicToc timer;
   timer.tic ();
   tool::Progress progress ("psb_sample_clouds", !cli.quiet ());
-  for (const int id : ids)
+  for (const int& id : ids) // a reference: &id is its position in ids
   {
     const tool::ItemDone done (progress, static_cast<std::size_t> (&id - ids.data ()) + 1, ids.size (), "meshes");
     const std::string name = std::to_string (id);
