@@ -47,6 +47,13 @@ public:
     : cloud_ (std::move (cloud)), finite_ (std::move (finite)), viewer_ (viewer), point_size_ (point_size)
   {}
 
+  /** The published algorithm (SDAUParameters::paper ()) instead of the defaults. */
+  void
+  usePaperPreset ()
+  {
+    sdau_.setPaperDefaults ();
+  }
+
   bool
   run ()
   {
@@ -338,7 +345,7 @@ int
 main (int argc, char** argv)
 {
   tool::CommandLine cli ("sdau_viewer", "INPUT.pcd|INPUT.ply [options]",
-                         "Segments a cloud with pcl::SDAUSegmentation (default parameters), or takes the\n"
+                         "Segments a cloud with pcl::SDAUSegmentation (default parameters, or --paper), or takes the\n"
                          "labels it has (--labels), extracts its skeleton and semantic graph, and shows them.\n\n"
                          "Keys (also on screen):\n"
                          "  v       contour points (white)\n"
@@ -350,9 +357,10 @@ main (int argc, char** argv)
                          "  t       hide / show the key list;  q  quit");
   std::string show = "markers", screenshot, size = "1024,768";
   int point_size = 3;
-  bool use_labels = false, screenshot_keys = false;
+  bool use_labels = false, screenshot_keys = false, paper = false;
   std::vector<std::string> inputs;
   cli.flag ("--labels", use_labels, "show the cloud's own `label` field instead of segmenting it");
+  cli.flag ("--paper", paper, "segment with the published algorithm (pcl::SDAUParameters::paper ())");
   cli.text ("--show", show, "LIST",
             "comma-separated overlays shown first: contour, hull,\nmarkers, graph, skeleton=STAGE (initial, "
             "contracted,\nsmoothed, simplified)");
@@ -399,6 +407,8 @@ main (int argc, char** argv)
   viewer.setBackgroundColor (0.12, 0.12, 0.14);
   viewer.setShowFPS (false);
   CloudViewer app (file.cloud, file.finite, viewer, point_size);
+  if (paper)
+    app.usePaperPreset ();
   progress->stage (use_labels ? "extracting the skeleton" : "segmenting");
   if (use_labels ? !app.runWithLabels (std::move (labels)) : !app.run ())
   {
