@@ -339,7 +339,8 @@ def cv_table(manifest, res, names, subset):
         for l in ([level] if level is not None else levels):
             cl = [c for c in select(manifest, subset, kind="uniform", source="psb", level=l)
                   if c["fold"] in folds and c["name"] in res[m]]
-            vals.append(mean(res[m][c["name"]]["rand_error"] for c in cl))
+            if cl:  # a level the data set was not made with counts for nothing
+                vals.append(mean(res[m][c["name"]]["rand_error"] for c in cl))
         return mean(vals)
 
     chosen = {}
@@ -350,6 +351,10 @@ def cv_table(manifest, res, names, subset):
         best = min(names, key=lambda m: score(m, train))
         chosen[f] = best
         print("| %d | %s | %s |" % (f, best, fmt(score(best, train))))
+    whole = min(names, key=lambda m: score(m, {1, 2, 3, 4}))
+    print("\nThe whole split (the default's choice): %s, %s; %s" % (
+        whole, fmt(score(whole, {1, 2, 3, 4}), 4),
+        ", ".join("%s %s" % (m, fmt(score(m, {1, 2, 3, 4}), 4)) for m in names)))
     print("\n| noise | out-of-fold 1-RI | parts |")
     print("| --- | --- | --- |")
     for l in UNIFORM_LEVELS:

@@ -95,7 +95,8 @@ SDAUParameters::table ()
              "minima rule: a point is concave when k2 s < -threshold").exclusive (true);
   t.addReal ("growing.noise_factor", growing.noise_factor, 0.0, inf, "",
              "the threshold used is at least this times 0.5 sqrt (median k_p), the curvature "
-             "noise of the fits; 0: fixed threshold");
+             "noise of the fits (with noise.adaptive_scale: this times the curvature noise "
+             "left at the fits' size); 0: fixed threshold");
   t.addReal ("growing.concave_penalty", growing.concave_penalty, 0.0, inf, "",
              "soft minima rule: entering a concave point costs 1 + penalty times its concave "
              "depth times the arc length; 0: the paper's hard stop with restarts");
@@ -147,7 +148,7 @@ SDAUParameters::table ()
                 "noise-adaptive scale: the fits grow with the estimated sigma until their "
                 "curvature noise is at the concavity threshold, and the threshold is at least "
                 "noise_factor times the noise left; replaces the heavy-noise wide fits and the "
-                "k_p threshold");
+                "k_p threshold; false: fixed fits below the heavy-noise gate");
   t.addReal ("noise.curvature_gain", noise.curvature_gain, 0.0, inf, "",
              "adaptive scale: curvature noise of the cubic fits on m points is gain (sigma / s) "
              "(17 / m)^1.5 in units of 1 / s (bench_curvature_noise)")
@@ -263,6 +264,7 @@ SDAUParameters::paper ()
   p.merging.merge_concave_fraction = 0.0;
   p.merging.min_part_fraction = 0.0;
   p.noise.heavy_noise_level = 1.0;
+  p.noise.adaptive_scale = false;
   return p;
 }
 

@@ -24,7 +24,8 @@ SdauOptions::SdauOptions (const Sdau& d)
     variation (d.getVariationThreshold ()), merge_concave (d.getMergeConcaveFraction ()),
     fold_angle (d.getFoldAngle ()), limb_window (d.getLimbWindowFactor ()),
     min_part (d.getMinPartFraction ()), orient (d.getOrientNormals ()),
-    noise_neighbours (d.getNoiseNeighbourFactor ()), threads (static_cast<int> (d.getNumberOfThreads ()))
+    noise_neighbours (d.getNoiseNeighbourFactor ()), adaptive_scale (d.getAdaptiveNoiseScale ()),
+    threads (static_cast<int> (d.getNumberOfThreads ()))
 {
 }
 
@@ -48,7 +49,7 @@ SdauOptions::table ()
   t.addBoolean ("markers.core", core, "a core marker at the geodesic centre");
   t.addReal ("growing.concavity", concavity, 0, inf, "", "concave where k2 * s < -concavity (> 0)");
   t.addReal ("growing.concave_penalty", concave_penalty, 0, inf, "", "soft minima rule cost; 0 hard stop");
-  t.addReal ("growing.noise_factor", noise_factor, 0, inf, "", "concavity threshold >= this * 0.5 * sqrt (median k_p)");
+  t.addReal ("growing.noise_factor", noise_factor, 0, inf, "", "concavity threshold >= this * the fits' curvature noise");
   t.addReal ("growing.variation", variation, 0, inf, "", "growth stops where k_p exceeds this (> 0)");
   t.addReal ("merging.merge_concave", merge_concave, 0, 1, "", "merge parts with less concave boundary than this fraction");
   t.addReal ("merging.fold_angle", fold_angle, 0, 180, "degrees", "sharp concave folds are concave; 0 off (< 180)");
@@ -56,6 +57,7 @@ SdauOptions::table ()
   t.addReal ("merging.min_part", min_part, 0, 1, "", "parts below this fraction of the points are merged (< 1)");
   t.addBoolean ("normals.orient", orient, "orient the normals; false trusts the given normals as outward");
   t.addInteger ("noise.noise_neighbours", noise_neighbours, 0, 1000, "", "heavy noise: fits use this * (k + 1) neighbours; <= 1 off");
+  t.addBoolean ("noise.adaptive_scale", adaptive_scale, "the fits grow with the estimated noise sigma (false: fixed fits, wide under heavy noise)");
   t.addInteger ("run.threads", threads, 0, 4096, "", "threads of the per-point steps; 0 automatic");
   return t;
 }
@@ -84,6 +86,7 @@ SdauOptions::applyTo (Sdau& d) const
   d.setMinPartFraction (min_part);
   d.setOrientNormals (orient);
   d.setNoiseNeighbourFactor (noise_neighbours);
+  d.setAdaptiveNoiseScale (adaptive_scale);
   d.setNumberOfThreads (static_cast<unsigned int> (threads));
 }
 

@@ -33,6 +33,7 @@ struct SdauOptions
   double variation, merge_concave, fold_angle, limb_window, min_part;
   bool orient;
   int noise_neighbours;
+  bool adaptive_scale;
   int threads;
 
   explicit SdauOptions (const Sdau& d);

@@ -260,7 +260,7 @@ TEST (SDAUAdaptiveNoiseScale, DumbbellPartsFoundUnderNoise)
 TEST (SDAUNoiseParameters, SettersForwardAndRefuse)
 {
   const pcl::SDAUParameters defaults;
-  EXPECT_FALSE (defaults.noise.adaptive_scale);
+  EXPECT_TRUE (defaults.noise.adaptive_scale);
   EXPECT_EQ (defaults.noise.projection_radius, 0.0);
 
   pcl::SDAUSegmentation<pcl::PointXYZ> sdau;

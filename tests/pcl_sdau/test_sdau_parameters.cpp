@@ -241,7 +241,8 @@ TEST (SDAUParameters, PaperPresetDiffersInTheListedFields)
       "graph.neighbour_radius_factor", "normals.repair_orientation", "markers.marker_source",
       "growing.noise_factor",          "growing.concave_penalty",    "growing.unit_points",
       "growing.variation_threshold",   "growing.fold_angle",         "growing.seed_by_seed",
-      "merging.merge_concave_fraction", "merging.min_part_fraction", "noise.heavy_noise_level"};
+      "merging.merge_concave_fraction", "merging.min_part_fraction", "noise.heavy_noise_level",
+      "noise.adaptive_scale"};
   EXPECT_EQ (differences (defaults.table (), paper.table ()), listed);
   EXPECT_EQ (paper.table ().validate (), "");
   // The normal-variation constraint is in effect: k_p reaches 1/3 at most.

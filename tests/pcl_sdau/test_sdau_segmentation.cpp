@@ -30,10 +30,13 @@ struct Result
   std::size_t parts = 0;
 };
 
+// adaptive: the noise-adaptive fit scale (the default); false: the fixed fits that widen
+// behind the heavy-noise gate.
 Result
-segment (const pcl::PointCloud<pcl::PointXYZ>::Ptr& cloud)
+segment (const pcl::PointCloud<pcl::PointXYZ>::Ptr& cloud, bool adaptive = true)
 {
   pcl::SDAUSegmentation<pcl::PointXYZ> sdau;
+  sdau.setAdaptiveNoiseScale (adaptive);
   sdau.setInputCloud (cloud);
   std::vector<pcl::PointIndices> parts;
   sdau.segment (parts);
@@ -240,11 +243,14 @@ TEST (SDAUSegmentation, GeneratedSamplesOnePercentNoise)
 
 TEST (SDAUSegmentation, HeavyNoiseWidensTheFits)
 {
-  // 1 % of the diagonal on 8000 points is about one spacing: the fits widen; 0.1 % not.
+  // With the adaptive scale off, the fits widen to noise_neighbours (k + 1) behind the
+  // heavy-noise gate: 1 % of the diagonal on 8000 points (about one spacing) opens it, 0.1 %
+  // not. (With the adaptive scale: SDAUAdaptiveNoiseScale.FitsGrowWithNoise.)
   for (const double noise : {0.0, 0.001, 0.01})
   {
     const auto shape = sdau_test::sampleUnion (sdau_test::starParts (), 8000, 2, noise);
     pcl::SDAUSegmentation<pcl::PointXYZ> sdau;
+    sdau.setAdaptiveNoiseScale (false);
     sdau.setInputCloud (shape.cloud);
     std::vector<pcl::PointIndices> parts;
     sdau.segment (parts);
@@ -349,33 +355,47 @@ partsFound (const std::vector<int>& found, const std::vector<int>& truth)
 
 // Shapes built from parts, at the noise levels the heavy-noise path is for (sigma 0.5 % and
 // 1 % of the diagonal, about half to one point spacing), on eight samplings each: every true
-// part is found as a part of its own (IoU >= 0.8), whatever the sampling.
-TEST (SDAUSegmentation, HeavyNoiseStarAndTableKeepEveryPart)
+// part is found as a part of its own (IoU >= 0.8), whatever the sampling. The default (the
+// adaptive scale) holds it for the star; the table's thin top splits at 0.5 % under it
+// (docs/BENCHMARKS.md, "The adaptive scale as the default"), so the table is checked on the
+// fixed-scale path, which keeps it.
+void
+expectEveryPartUnderHeavyNoise (const char* name, const std::vector<sdau_test::Part>& parts,
+                                bool adaptive)
 {
-  const std::vector<std::pair<const char*, std::vector<sdau_test::Part>>> shapes = {
-      {"star", sdau_test::starParts ()}, {"table", sdau_test::tableParts ()}};
-  for (const auto& [name, parts] : shapes)
-    for (const double noise : {0.005, 0.01})
-      for (int seed = 1; seed <= 8; ++seed)
-      {
-        const auto shape = sdau_test::sampleUnion (parts, 8000, seed, noise);
-        const Result r = segment (shape.cloud);
-        const std::string cloud = std::string (name) + " noise " + std::to_string (noise) + " seed " +
-                                  std::to_string (seed);
-        EXPECT_EQ (bigParts (r.labels), parts.size ()) << cloud << confusion (r.labels, shape.labels);
-        expectSameParts (r.labels, shape.labels, cloud.c_str ());
-      }
+  for (const double noise : {0.005, 0.01})
+    for (int seed = 1; seed <= 8; ++seed)
+    {
+      const auto shape = sdau_test::sampleUnion (parts, 8000, seed, noise);
+      const Result r = segment (shape.cloud, adaptive);
+      const std::string cloud = std::string (name) + " noise " + std::to_string (noise) +
+                                " seed " + std::to_string (seed);
+      EXPECT_EQ (bigParts (r.labels), parts.size ()) << cloud << confusion (r.labels, shape.labels);
+      expectSameParts (r.labels, shape.labels, cloud.c_str ());
+    }
 }
 
-TEST (SDAUSegmentation, HeavyNoiseHumanoidLegsStayApart)
+TEST (SDAUSegmentation, HeavyNoiseStarKeepsEveryPart)
+{
+  expectEveryPartUnderHeavyNoise ("star", sdau_test::starParts (), true);
+}
+
+TEST (SDAUSegmentation, FixedScaleHeavyNoiseStarAndTableKeepEveryPart)
+{
+  expectEveryPartUnderHeavyNoise ("star", sdau_test::starParts (), false);
+  expectEveryPartUnderHeavyNoise ("table", sdau_test::tableParts (), false);
+}
+
+TEST (SDAUSegmentation, FixedScaleHeavyNoiseHumanoidLegsStayApart)
 {
   // The legs touch across the crotch through 1 % noise and their boundary is no more concave
   // than smooth surface: on seeds 4 and 8 they were merged into one part. Two elongated
-  // regions on one body stay apart: each leg is the majority of a part of its own.
+  // regions on one body stay apart: each leg is the majority of a part of its own. On the
+  // fixed-scale path; the adaptive scale does not keep them apart on these two seeds.
   for (const int seed : {4, 8})
   {
     const auto shape = sdau_test::sampleUnion (sdau_test::humanoidParts (), 8000, seed, 0.01);
-    const Result r = segment (shape.cloud);
+    const Result r = segment (shape.cloud, false);
     const int left = ownPart (r.labels, shape.labels, 4);
     const int right = ownPart (r.labels, shape.labels, 5);
     EXPECT_GE (left, 0) << seed << confusion (r.labels, shape.labels);

@@ -101,7 +101,8 @@ struct SDAUParameters
   {
     /// A point is concave when k2 s < -threshold.
     double concavity_threshold = 0.01;
-    /// The threshold used is at least this times 0.5 sqrt (median k_p); 0: fixed threshold.
+    /// The threshold used is at least this times the curvature noise the fits leave (with
+    /// noise.adaptive_scale; without it 0.5 sqrt (median k_p)); 0: fixed threshold.
     double noise_factor = 0.5;
     /// Soft minima rule: entering a concave point costs 1 + penalty * depth times the arc
     /// length; 0: the paper's hard stop with restarts.
@@ -155,8 +156,9 @@ struct SDAUParameters
     /// Noise-adaptive scale (sdau/detail/noise_scale.h): the fits grow with the estimated sigma until
     /// their curvature noise is at the concavity threshold, and the threshold is at least
     /// growing.noise_factor times the noise left; replaces the heavy-noise wide fits and the
-    /// k_p threshold.
-    bool adaptive_scale = false;
+    /// k_p threshold; false: the fits keep k + 1 points below the heavy-noise gate and
+    /// widen to noise_neighbours (k + 1) above it.
+    bool adaptive_scale = true;
     /// Adaptive scale: curvature noise gain of the cubic fits (bench_curvature_noise).
     double curvature_gain = 0.18;
     /// Adaptive scale: the fits hold at most this many times (k + 1) points.

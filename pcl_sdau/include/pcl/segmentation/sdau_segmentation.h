@@ -56,7 +56,9 @@ namespace pcl
   *    handled at the measured noise thickness (sdau/detail/heavy_noise.h);
   *  - the noise sigma and the noise-free spacing are estimated apart (getNoiseEstimate,
   *    sdau/detail/noise_estimation.h); denoising by projection (setProjectionRadius) and a
-  *    noise-adaptive fit scale (setAdaptiveNoiseScale) build on it, both off by default;
+  *    noise-adaptive fit scale (setAdaptiveNoiseScale, on by default: the normals and cubic
+  *    fits grow until the curvature noise the estimated sigma leaves is at the concavity
+  *    threshold) build on it; the projection is off by default;
   *  - adjacent regions whose shared boundary is not concave are merged, and regions
   *    below a minimum size are folded into their neighbours (sdau/detail/region_merging.h).
   *
@@ -302,9 +304,11 @@ public:
   double
   getConcavityThreshold () const { return parameters_.growing.concavity_threshold; }
 
-  /** \brief growing.noise_factor: the concavity threshold used is max (threshold, factor *
-    * 0.5 * sqrt (median k_p)), since noise of amplitude sigma gives k_p ~ (sigma / h)^2 and
-    * fitted curvatures ~ sigma / h^2 (h ~ 2 s). */
+  /** \brief growing.noise_factor: with the adaptive scale (the default) the concavity
+    * threshold used is max (threshold, factor times the curvature noise left where the fits
+    * stop growing); without it max (threshold, factor * 0.5 * sqrt (median k_p)), since noise
+    * of amplitude sigma gives k_p ~ (sigma / h)^2 and fitted curvatures ~ sigma / h^2 (h ~ 2
+    * s). */
   void
   setNoiseFactor (double f)
   {
@@ -354,11 +358,12 @@ public:
   double
   getProjectionRadius () const { return parameters_.noise.projection_radius; }
 
-  /** \brief noise.adaptive_scale (sdau/detail/noise_scale.h): the normals and cubic fits grow with
-    * the estimated sigma until their curvature noise is at the concavity threshold (at most
-    * noise.fit_growth_limit times k + 1 points), and the threshold is at least
-    * growing.noise_factor times the curvature noise left; replaces the heavy-noise wide fits
-    * and the k_p threshold. */
+  /** \brief noise.adaptive_scale (sdau/detail/noise_scale.h; on by default): the normals and
+    * cubic fits grow with the estimated sigma until their curvature noise is at the
+    * concavity threshold (at most noise.fit_growth_limit times k + 1 points), and the
+    * threshold is at least growing.noise_factor times the curvature noise left; replaces the
+    * heavy-noise wide fits and the k_p threshold. False: the fits keep k + 1 points below the
+    * heavy-noise gate and widen to noise_neighbours (k + 1) above it. */
   void
   setAdaptiveNoiseScale (bool adaptive)
   {
