@@ -64,25 +64,20 @@ struct Settings
 const std::vector<tool::ParameterAlias>&
 sdauOptionAliases ()
 {
-  static const std::vector<tool::ParameterAlias> aliases = {
-      {"-k", "neighbours", ""},
-      {"--max-dist", "max_neighbour_distance", ""},
-      {"--markers", "marker_source", ""},
-      {"--persistence", "geodesic_persistence", ""},
-      {"--concavity", "concavity_threshold", ""},
-      {"--no-core", "core_marker", "false"},
-      {"--variation", "variation_threshold", ""},
-      {"--merge-concave", "merge_concave_fraction", ""},
-      {"--min-part", "min_part_fraction", ""},
-      {"--no-orient", "orient_normals", "false"},
-  };
-  static const std::vector<tool::ParameterAlias> with_preset = [] {
-    std::vector<tool::ParameterAlias> all = aliases;
-    pcl::SDAUParameters defaults, paper = pcl::SDAUParameters::paper ();
-    tool::addPreset ("--paper", defaults.table (), paper.table (), all);
-    return all;
-  }();
-  return with_preset;
+  static const std::vector<tool::ParameterAlias> aliases =
+      tool::withPaperPreset<pcl::SDAUParameters> ({
+          {"-k", "neighbours", ""},
+          {"--max-dist", "max_neighbour_distance", ""},
+          {"--markers", "marker_source", ""},
+          {"--persistence", "geodesic_persistence", ""},
+          {"--concavity", "concavity_threshold", ""},
+          {"--no-core", "core_marker", "false"},
+          {"--variation", "variation_threshold", ""},
+          {"--merge-concave", "merge_concave_fraction", ""},
+          {"--min-part", "min_part_fraction", ""},
+          {"--no-orient", "orient_normals", "false"},
+      });
+  return aliases;
 }
 
 // With --batch, -o is a folder and --ply, --skeleton are switches (each input's outputs are
@@ -187,11 +182,16 @@ segmentCloud (const Settings& s, bool threads_given, const std::string& input, c
   const pcl::SDAUStageTimings& t = sdau.getStageTimings ();
   if (!batch_job)
   {
+    // The noise level as the docs define it (sigma over the bounding-box diagonal), then the
+    // median k_p that gates the heavy-noise rules.
+    const pcl::sdau::SurfaceNoise& noise = sdau.getNoiseEstimate ();
     print_info ("%zu parts from %zu markers (%zu contour points, %zu hull points); spacing %g; "
-                "concavity threshold %g; noise level %g (median k_p); fits on %d neighbours\n",
+                "concavity threshold %g; noise sigma %g estimated (%.3g %% of the diagonal); "
+                "median k_p %g; fits on %d neighbours\n",
                 parts.size (), sdau.getMarkers ().size (), sdau.getContourPoints ().size (),
                 sdau.getHullPoints ().size (), sdau.getSpacing (),
-                sdau.getUsedConcavityThreshold (), sdau.getNoiseLevel (), sdau.getFitNeighbours ());
+                sdau.getUsedConcavityThreshold (), noise.sigma, 100.0 * noise.level (),
+                sdau.getNoiseLevel (), sdau.getFitNeighbours ());
     print_info ("Timings (ms): knn %.1f  normals %.1f  curvature %.1f  contour %.1f  hull %.1f  "
                 "clustering %.1f  geodesic markers %.1f  growing %.1f  merging %.1f  total %.1f\n",
                 t.knn, t.normals, t.curvature, t.contour, t.hull, t.clustering, t.markers, t.growing,

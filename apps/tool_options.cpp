@@ -737,12 +737,8 @@ void
 addPreset (const std::string& option, const pcl::decomp::ParameterTable& defaults,
            const pcl::decomp::ParameterTable& preset, std::vector<ParameterAlias>& aliases)
 {
-  for (const auto& e : preset.entries ())
-  {
-    const auto* d = defaults.find (e.name);
-    if (!d || d->get () != e.get ())
-      aliases.push_back ({option, e.name, e.get ()});
-  }
+  for (const std::string& name : preset.differences (defaults))
+    aliases.push_back ({option, name, preset.find (name)->get ()});
 }
 
 } // namespace tool

@@ -41,6 +41,17 @@ void
 addPreset (const std::string& option, const pcl::decomp::ParameterTable& defaults,
            const pcl::decomp::ParameterTable& preset, std::vector<ParameterAlias>& aliases);
 
+/** \brief aliases and `--paper`, the preset Parameters::paper () of a parameter struct with
+  * table () (pcl::FuzzyCutParameters, pcl::CriticalPointParameters, pcl::SDAUParameters). */
+template <typename Parameters>
+std::vector<ParameterAlias>
+withPaperPreset (std::vector<ParameterAlias> aliases)
+{
+  Parameters defaults, paper = Parameters::paper ();
+  addPreset ("--paper", defaults.table (), paper.table (), aliases);
+  return aliases;
+}
+
 /** \brief Options and positional arguments of one tool.
   *
   * Register every option with the variable it sets (its current value is the default that -h

@@ -235,6 +235,19 @@ ParameterTable::validate () const
   return "";
 }
 
+std::vector<std::string>
+ParameterTable::differences (const ParameterTable& other) const
+{
+  std::vector<std::string> names;
+  for (const auto& e : entries_)
+  {
+    const Entry* o = other.find (e.name);
+    if (!o || o->get () != e.get ())
+      names.push_back (e.name);
+  }
+  return names;
+}
+
 void
 ParameterTable::print (std::ostream& os, bool docs) const
 {

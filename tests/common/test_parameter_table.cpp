@@ -7,6 +7,8 @@
 
 #include <limits>
 #include <sstream>
+#include <string>
+#include <vector>
 
 namespace
 {
@@ -198,4 +200,20 @@ TEST (ParameterTable, OpenEndsAndAnAllowedInfinity)
   ratio = 3.0;
   EXPECT_EQ (t.read (text), "");
   EXPECT_EQ (ratio, ratio_before);
+}
+
+// Two tables of the same struct: the entries whose printed values differ, in table order; an
+// entry the other table lacks counts as different.
+TEST (ParameterTable, DifferencesAreTheChangedEntries)
+{
+  Example a, b;
+  EXPECT_TRUE (a.table ().differences (b.table ()).empty ());
+  b.growing.hard = true;
+  b.graph.max_distance = 3.0;
+  const std::vector<std::string> expected = {"graph.max_distance", "growing.hard"};
+  EXPECT_EQ (a.table ().differences (b.table ()), expected);
+  EXPECT_EQ (b.table ().differences (a.table ()), expected);
+  pcl::decomp::ParameterTable smaller;
+  smaller.addBoolean ("growing.hard", a.growing.hard, "hard stop");
+  EXPECT_EQ (a.table ().differences (smaller).size (), a.table ().entries ().size () - 1);
 }

@@ -30,11 +30,8 @@ namespace
 std::set<std::string>
 differences (const pcl::decomp::ParameterTable& a, const pcl::decomp::ParameterTable& b)
 {
-  std::set<std::string> names;
-  for (const auto& e : a.entries ())
-    if (b.find (e.name)->get () != e.get ())
-      names.insert (e.name);
-  return names;
+  const std::vector<std::string> names = a.differences (b);
+  return {names.begin (), names.end ()};
 }
 
 std::shared_ptr<const TriangleMesh>

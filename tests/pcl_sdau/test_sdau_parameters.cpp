@@ -225,11 +225,8 @@ namespace
 std::set<std::string>
 differences (const Table& a, const Table& b)
 {
-  std::set<std::string> names;
-  for (const auto& e : a.entries ())
-    if (b.find (e.name)->get () != e.get ())
-      names.insert (e.name);
-  return names;
+  const std::vector<std::string> names = a.differences (b);
+  return {names.begin (), names.end ()};
 }
 } // namespace
 

@@ -113,6 +113,11 @@ public:
   std::string
   validate () const;
 
+  /** \brief The names of the entries whose printed value differs in other (a table of the
+    * same parameter struct; an entry other lacks differs too), in this table's order. */
+  std::vector<std::string>
+  differences (const ParameterTable& other) const;
+
   /** \brief Every parameter as `name = value`, each preceded by a comment line with its
     * meaning, unit and range when docs is true. */
   void
