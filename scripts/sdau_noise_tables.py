@@ -10,6 +10,8 @@ Usage: sdau_noise_tables.py DATA_DIR RESULTS_DIR [options]
   --cv A,B,...          out-of-fold choice among these methods (cross-validation by category,
                         fold f = PSB positions f and f + 4), on the mean 1-RI over the uniform
                         levels 0 to 1 %
+  --source psb|shape    the clouds of the ablation table (default psb)
+  --levels LIST         the ablation table's noise levels, e.g. 0.005,0.01 (default all)
   --max-seed N          only seeds 1..N (with any subset)
   --max-position N      only PSB models at positions 1..N of their category
   --sections LIST       which tables (default all): uniform,shapes,scans,estimate,skeleton,
@@ -302,17 +304,24 @@ def clean_table(manifest, res, methods, subset):
             "-" if m == methods[0] else "%+.4f" % mean(d), "-" if m == methods[0] else counts))
 
 
-def ablation_table(manifest, res, base, others, subset):
-    print("\nAblation on the uniform PSB clouds (1-RI; the difference to %s in brackets, "
-          "negative = the change helps)\n" % base)
-    levels = UNIFORM_LEVELS
-    print("| run | " + " | ".join(pct(l) for l in levels) + " | mean 0-1.5 % | parts at 1 % |")
-    print("| --- " * (len(levels) + 3) + "|")
+def ablation_table(manifest, res, base, others, subset, source, levels):
+    """One row per method: 1-RI per level against base on the clouds both have, the mean over
+    the levels shown, parts at the highest level, and on part-built shapes the share of clouds
+    whose every true part is found (IoU >= 0.8)."""
+    label = "PSB" if source == "psb" else "part-built"
+    print("\nAblation on the uniform %s clouds (1-RI; the difference to %s in brackets, "
+          "negative = the change helps)\n" % (label, base))
+    shown = [l for l in levels if select(manifest, subset, kind="uniform", source=source, level=l)]
+    last = shown[-1] if shown else None
+    iou = source == "shape"
+    print("| run | " + " | ".join(pct(l) for l in shown) + " | mean | parts at %s |" % pct(last)
+          + (" all parts IoU >= 0.8 |" if iou else ""))
+    print("| --- " * (len(shown) + 3 + iou) + "|")
     for m in [base] + others:
         line = "| %s |" % m
-        total, total_base = [], []
-        for l in levels:
-            clouds = select(manifest, subset, kind="uniform", source="psb", level=l)
+        total, total_base, found = [], [], []
+        for l in shown:
+            clouds = select(manifest, subset, kind="uniform", source=source, level=l)
             both = [c for c in clouds if c["name"] in res[m] and c["name"] in res[base]]
             if not both:
                 line += " - |"
@@ -321,11 +330,15 @@ def ablation_table(manifest, res, base, others, subset):
             b = mean(res[base][c["name"]]["rand_error"] for c in both)
             total.append(v)
             total_base.append(b)
+            found += [res[m][c["name"]]["worst_iou"] >= 0.8 for c in both]
             line += " %s%s |" % (fmt(v), "" if m == base else " (%+.3f)" % (v - b))
+        partial = " (%d of %d levels)" % (len(total), len(shown)) if len(total) < len(shown) else ""
         tm, tb = mean(total), mean(total_base)
-        parts = Cell(select(manifest, subset, kind="uniform", source="psb", level=0.01), res[m])
-        line += " %s%s | %s |" % (fmt(tm), "" if m == base else " (%+.3f)" % (tm - tb),
-                                  fmt(parts.value("parts"), 2) if parts.n else "-")
+        parts = Cell(select(manifest, subset, kind="uniform", source=source, level=last), res[m])
+        line += " %s%s%s | %s |" % (fmt(tm), "" if m == base else " (%+.3f)" % (tm - tb), partial,
+                                    fmt(parts.value("parts"), 2) if parts.n else "-")
+        if iou:
+            line += " %s |" % (fmt(mean(found), 2) if found else "-")
         print(line)
 
 
@@ -374,7 +387,7 @@ def main(argv):
         return 0 if ("-h" in args or "--help" in args) else 1
     data, results = args[0], args[1]
     opts = {"--methods": "sdau,cpc", "--subset": "all", "--ablation": "", "--cv": "",
-            "--max-seed": "0", "--max-position": "0",
+            "--max-seed": "0", "--max-position": "0", "--source": "psb", "--levels": "",
             "--sections": "uniform,shapes,scans,estimate,skeleton,category,clean,ablation,cv"}
     rest = args[2:]
     while rest:
@@ -415,7 +428,10 @@ def main(argv):
     if "clean" in sections:
         clean_table(manifest, res, methods, subset)
     if "ablation" in sections and base:
-        ablation_table(manifest, res, base, others, subset)
+        levels = UNIFORM_LEVELS
+        if opts["--levels"]:
+            levels = [float(l) for l in opts["--levels"].split(",")]
+        ablation_table(manifest, res, base, others, subset, opts["--source"], levels)
     if "cv" in sections and cv:
         cv_table(manifest, res, cv, subset)
     return 0

@@ -173,41 +173,6 @@ reseedTrappedMarkers (const pcl::decomp::CsrGraph& graph, const pcl::Indices& ma
   return reseeded;
 }
 
-std::vector<char>
-elongatedRegions (const pcl::PointCloud<pcl::PointXYZ>& points, const std::vector<int>& labels,
-                  double min_ratio, double max_roundness)
-{
-  const int k = labels.empty () ? 0 : *std::max_element (labels.begin (), labels.end ()) + 1;
-  std::vector<Eigen::Vector3d> sum (k, Eigen::Vector3d::Zero ());
-  std::vector<Eigen::Matrix3d> outer (k, Eigen::Matrix3d::Zero ());
-  std::vector<double> count (k, 0.0);
-  for (std::size_t i = 0; i < labels.size () && i < points.size (); ++i)
-  {
-    if (labels[i] < 0)
-      continue;
-    const Eigen::Vector3d p = points[i].getVector3fMap ().cast<double> ();
-    sum[labels[i]] += p;
-    outer[labels[i]] += p * p.transpose ();
-    count[labels[i]] += 1.0;
-  }
-  std::vector<char> elongated (k, 0);
-  for (int r = 0; r < k; ++r)
-  {
-    if (count[r] < 3.0)
-      continue;
-    const Eigen::Vector3d mean = sum[r] / count[r];
-    const Eigen::Matrix3d covariance = outer[r] / count[r] - mean * mean.transpose ();
-    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver (covariance,
-                                                                 Eigen::EigenvaluesOnly);
-    const Eigen::Vector3d eig = solver.eigenvalues (); // ascending
-    // Round across, too: a strip of a table top is long but flat; a tube's two smaller
-    // eigenvalues are about equal.
-    elongated[r] = eig[2] >= min_ratio * min_ratio * std::max (eig[1], 1e-300) &&
-                   eig[1] <= max_roundness * eig[0];
-  }
-  return elongated;
-}
-
 } // namespace detail
 } // namespace sdau
 } // namespace pcl

@@ -60,41 +60,25 @@ ringRadii (const pcl::PointCloud<pcl::PointXYZ>& points,
   return radius;
 }
 
-bool
-isSet (const std::vector<char>& flags, int label)
-{
-  return label >= 0 && static_cast<std::size_t> (label) < flags.size () && flags[label] != 0;
-}
-
 // The body of a part from the arcs it shares with each neighbour: the neighbour sharing the
-// most, if that is at least body_share of them; -1 otherwise. For an elongated part
-// (elongated given) with neighbours that are not elongated, the body is one of those, and the
-// arcs to its elongated neighbours do not count: other limbs, touching this one through the
-// noise.
+// most, if that is at least body_share of them; -1 otherwise.
 int
-bodyOf (const std::map<int, pcl::decomp::RegionBoundary>& shared,
-        const std::vector<char>* elongated, double body_share)
+bodyOf (const std::map<int, pcl::decomp::RegionBoundary>& shared, double body_share)
 {
-  for (const bool stout_only : {true, false})
+  int body = -1;
+  std::size_t most = 0, total = 0;
+  for (const auto& [l, boundary] : shared)
   {
-    if (stout_only && !elongated)
-      continue;
-    int body = -1;
-    std::size_t most = 0, total = 0;
-    for (const auto& [l, boundary] : shared)
-      if (!stout_only || !isSet (*elongated, l))
-      {
-        total += boundary.arcs;
-        if (boundary.arcs > most)
-        {
-          most = boundary.arcs;
-          body = l;
-        }
-      }
-    if (body >= 0)
-      return static_cast<double> (most) >= body_share * static_cast<double> (total) ? body : -1;
+    total += boundary.arcs;
+    if (boundary.arcs > most)
+    {
+      most = boundary.arcs;
+      body = l;
+    }
   }
-  return -1;
+  return body >= 0 && static_cast<double> (most) >= body_share * static_cast<double> (total)
+             ? body
+             : -1;
 }
 
 // The first of two rings in [from, to) whose radius exceeds wide (0: none).
@@ -238,7 +222,6 @@ refineLimbBoundaries (const pcl::PointCloud<pcl::PointXYZ>& points,
     return stats;
   const int parts = *std::max_element (labels.begin (), labels.end ()) + 1;
   context.body_of.assign (parts, -1);
-  const std::vector<char>& elongated = context.elongated;
 
   // The arcs every part shares with each neighbour, and its boundary points. A limb shares
   // most of its boundary arcs with one neighbour, its body (noise bridges narrow gaps, so two
@@ -266,8 +249,7 @@ refineLimbBoundaries (const pcl::PointCloud<pcl::PointXYZ>& points,
   std::vector<char> held (n, 0);
   for (int a = 0; a < parts; ++a)
   {
-    const int b = bodyOf (adjacency.neighbours (a), isSet (elongated, a) ? &elongated : nullptr,
-                          par.body_share);
+    const int b = bodyOf (adjacency.neighbours (a), par.body_share);
     if (b < 0)
       continue;
     // A move of an earlier limb changes this part only when this part was its body.
@@ -354,9 +336,9 @@ refineLimbBoundaries (const pcl::PointCloud<pcl::PointXYZ>& points,
 
     // A boundary moves; a limb is not split. A move is refused when it would give more than
     // max_limb_loss of the part to the body (a grown ball excepted), or give it another
-    // extremity that lies far (far_extremity of the limb's length beyond the new boundary, or
-    // beyond the walk): that widening is another limb fused to this one (two legs in one
-    // part), not the body. Legs that took the bottom of the torso give it back.
+    // extremity while part of the limb lies beyond the walk: that widening is another limb
+    // fused to this one (two legs in one part), not the body. Legs that took the bottom of
+    // the torso give it back.
     const std::vector<pcl::index_t> touched = search.settled ();
     const double reach = par.oblique_rings * ring;
     const bool oblique = tube && holdByTube (points, graph, search, centres, ring, first, limit,
@@ -366,19 +348,14 @@ refineLimbBoundaries (const pcl::PointCloud<pcl::PointXYZ>& points,
       return d < limit || (oblique && d < limit + reach && held[v]) ? a : b;
     };
     std::size_t changed = 0, lost = 0, reached = 0;
-    bool far = false;
     for (const auto v : touched)
     {
       const int want = wants (v);
       changed += labels[v] != want;
       lost += labels[v] == a && want == b;
-      if (labels[v] == a)
-      {
-        ++reached;
-        far = far || search.distance (v) > limit + par.far_extremity * length;
-      }
+      reached += labels[v] == a;
     }
-    far = far || reached < limb_size;
+    const bool far = reached < limb_size;
     bool gives_extremity = !context.extremities_known;
     if (context.extremities_known)
       for (const auto e : context.extremities)

@@ -309,7 +309,7 @@ growParts (const pcl::PointCloud<pcl::PointXYZ>& points, const pcl::decomp::CsrG
           ? spacing * std::sqrt (std::max (1.0, static_cast<double> (n) / par.growing.unit_points))
           : spacing;
   const double max_depth = par.growing.max_concave_depth;
-  if (par.growing.fold_angle > 0.0 && !noise.heavy)
+  if (par.growing.fold_angle > 0.0 && !(noise.heavy && par.noise.drop_folds))
   {
     const std::vector<char> fold =
         findConcaveFolds (points, surface.normals, graph, par.growing.fold_angle);
@@ -338,7 +338,7 @@ growParts (const pcl::PointCloud<pcl::PointXYZ>& points, const pcl::decomp::CsrG
       cost[i] = static_cast<float> (
           1.0 + par.growing.concave_penalty * std::min (max_depth, -k2[i] * unit / threshold));
   growRegions (graph, mean, std::vector<char> (), markers, growth.labels, cost);
-  if (noise.heavy && fit_radius > 0.0 &&
+  if (noise.heavy && par.noise.reseed_trapped && fit_radius > 0.0 &&
       reseedTrappedMarkers (graph, markers, growth.labels, par.minPartPoints (n), fit_radius,
                             cost))
     growRegions (graph, mean, std::vector<char> (), markers, growth.labels, cost);

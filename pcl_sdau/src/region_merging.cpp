@@ -42,8 +42,6 @@ mergeNonConcaveRegions (const pcl::decomp::CsrGraph& graph, const std::vector<ch
 {
   const double max_concave_fraction = criteria.max_concave_fraction;
   const std::size_t min_arcs = criteria.min_arcs;
-  const double min_boundary_share = criteria.min_boundary_share;
-  const double sibling_share = criteria.sibling_share;
   const int k = pcl::decomp::compactLabels (labels);
   if (k <= 1 || max_concave_fraction <= 0.0)
     return k;
@@ -55,41 +53,16 @@ mergeNonConcaveRegions (const pcl::decomp::CsrGraph& graph, const std::vector<ch
       touches_concave[a] = isConcave (u) || isConcave (graph.target (a)) ? 1.0 : 0.0;
   pcl::decomp::RegionAdjacency adjacency (graph, labels, touches_concave);
 
-  std::vector<char> limb (k, 0);
-  for (int a = 0; a < k && a < static_cast<int> (limbs.elongated.size ()); ++a)
-    limb[a] = limbs.elongated[a];
   std::vector<int> body (k, -1);
   for (int a = 0; a < k && a < static_cast<int> (limbs.body_of.size ()); ++a)
     body[a] = limbs.body_of[a];
-  // Two limbs hanging on a common body (each shares sibling_share of its boundary with it)
-  // are siblings, like two legs that touch at the crotch: they stay apart, and a limb stays
-  // apart from its body.
-  auto shares = [sibling_share] (std::size_t arcs, std::size_t total) {
-    return total == 0 || static_cast<double> (arcs) / static_cast<double> (total) >= sibling_share;
-  };
-  auto siblings = [&] (const pcl::decomp::RegionAdjacency& g, int a, int b) {
-    if (body[a] == b || body[b] == a)
-      return true;
-    if (!limb[a] || !limb[b])
-      return false;
-    for (const auto& [c, shared] : g.neighbours (a))
-    {
-      if (c == b || !shares (shared.arcs, g.boundaryArcs (a)))
-        continue;
-      const pcl::decomp::RegionBoundary* other = g.between (b, c);
-      if (other && shares (other->arcs, g.boundaryArcs (b)))
-        return true;
-    }
-    return false;
-  };
   // A pair is a candidate, the least concave boundary first, when it shares a boundary (not a
-  // point contact) and is no pair of siblings; it stands while its concave fraction holds.
+  // point contact) and is no limb with the body it widens into (its cross-section, not the
+  // noisy curvature, placed that boundary); it stands while its concave fraction holds.
   auto consider = [&] (const pcl::decomp::RegionAdjacency& g, int a, int b,
                        std::vector<pcl::decomp::MergeCandidate>& out) {
     const pcl::decomp::RegionBoundary& s = *g.between (a, b);
-    if (s.arcs < min_arcs ||
-        double (s.arcs) < min_boundary_share * double (std::min (g.boundaryArcs (a), g.boundaryArcs (b))) ||
-        siblings (g, a, b))
+    if (s.arcs < min_arcs || body[a] == b || body[b] == a)
       return;
     const double f = s.weight / double (s.arcs);
     if (f < max_concave_fraction)
@@ -109,7 +82,6 @@ mergeNonConcaveRegions (const pcl::decomp::CsrGraph& graph, const std::vector<ch
     return s && s->arcs > 0 && s->weight / double (s->arcs) == c.cost;
   };
   rule.merged = [&] (int from, int into) {
-    limb[into] = limb[into] || limb[from];
     if (body[into] < 0)
       body[into] = body[from];
     std::replace (body.begin (), body.end (), from, into);
@@ -139,30 +111,22 @@ mergeParts (const pcl::PointCloud<pcl::PointXYZ>& points, const pcl::decomp::Csr
 {
   const std::size_t min_size = par.minPartPoints (points.size ());
   const bool limb_boundaries = noise.heavy && par.noise.limb_window > 0.0;
-  auto elongated = [&] () {
-    return elongatedRegions (points, labels, par.noise.elongation, par.noise.roundness);
-  };
   LimbContext limbs;
   limbs.extremities = tips;
   limbs.extremities_known = true;
   mergeSmallRegions (graph, min_size, labels);
   if (limb_boundaries)
   {
-    limbs.elongated = elongated ();
     refineLimbBoundaries (points, graph, spacing, par.noise, labels, limbs);
     compactCarrying (labels, limbs.body_of);
   }
-  limbs.elongated = noise.heavy ? elongated () : std::vector<char> ();
   ConcaveMergeCriteria criteria;
   criteria.max_concave_fraction = par.merging.merge_concave_fraction;
   criteria.min_arcs = static_cast<std::size_t> (par.merging.min_boundary_arcs);
-  criteria.min_boundary_share = noise.heavy ? par.noise.min_boundary_share : 0.0;
-  criteria.sibling_share = par.noise.sibling_share;
   mergeNonConcaveRegions (graph, concave, criteria, limbs, labels);
   mergeSmallRegions (graph, min_size, labels);
   if (limb_boundaries)
   {
-    limbs.elongated = elongated ();
     refineLimbBoundaries (points, graph, spacing, par.noise, labels, limbs);
     mergeSmallRegions (graph, min_size, labels);
   }

@@ -94,9 +94,9 @@ SDAUParameters::table ()
   t.addReal ("growing.concavity_threshold", growing.concavity_threshold, 0.0, inf, "",
              "minima rule: a point is concave when k2 s < -threshold").exclusive (true);
   t.addReal ("growing.noise_factor", growing.noise_factor, 0.0, inf, "",
-             "the threshold used is at least this times 0.5 sqrt (median k_p), the curvature "
-             "noise of the fits (with noise.adaptive_scale: this times the curvature noise "
-             "left at the fits' size); 0: fixed threshold");
+             "the threshold used is at least this times the curvature noise the fits leave "
+             "at their size (without noise.adaptive_scale: 0.5 sqrt (median k_p)); 0: fixed "
+             "threshold");
   t.addReal ("growing.concave_penalty", growing.concave_penalty, 0.0, inf, "",
              "soft minima rule: entering a concave point costs 1 + penalty times its concave "
              "depth times the arc length; 0: the paper's hard stop with restarts");
@@ -113,7 +113,7 @@ SDAUParameters::table ()
       .exclusive (true);
   t.addReal ("growing.fold_angle", growing.fold_angle, 0.0, 180.0, "degrees",
              "an arc whose normals turn towards each other by more than this makes its ends the "
-             "deepest concave points (off under heavy noise); 0: off")
+             "deepest concave points (off under heavy noise with noise.drop_folds); 0: off")
       .exclusive (false, true);
   t.addBoolean ("growing.seed_by_seed", growing.seed_by_seed,
                 "the paper's growth: one seed at a time, from the point of highest curvature "
@@ -159,7 +159,15 @@ SDAUParameters::table ()
              "median normal variation k_p above which the cloud is heavily noisy and the noise "
              "group acts (noise sigma near the spacing); k_p is at most 1/3, so 1 is never");
   t.addInteger ("noise.noise_neighbours", noise.noise_neighbours, 0, 100, "",
-                "normals and the cubic fit use this many times (k + 1) neighbours; <= 1: off");
+                "without noise.adaptive_scale, under heavy noise: normals and the cubic fit use "
+                "this many times (k + 1) neighbours; <= 1: off");
+  t.addBoolean ("noise.drop_folds", noise.drop_folds,
+                "heavy noise: the sharp concave folds are not used (noise folds normals "
+                "everywhere)");
+  t.addBoolean ("noise.reseed_trapped", noise.reseed_trapped,
+                "heavy noise: a marker trapped by noise-concave points in a region below the "
+                "smallest part stands for the points within the wide fits' radius, and the "
+                "growth runs again");
   t.addReal ("noise.rise_threshold", noise.rise_threshold, 0.0, inf, "thicknesses",
              "orientation: an arc rising along n_u by less than this compares n_u unmirrored");
   t.addReal ("noise.tip_floor", noise.tip_floor, 0.0, inf, "thicknesses",
@@ -216,24 +224,9 @@ SDAUParameters::table ()
   t.addReal ("noise.tube_hold", noise.tube_hold, 0.0, inf, "",
              "a point is held by the tube when its averaged distance from the axis is at most "
              "this many times the tube's median");
-  t.addReal ("noise.far_extremity", noise.far_extremity, 0.0, inf, "",
-             "a move is refused when the limb keeps an extremity this fraction of its length "
-             "beyond the new boundary (another limb fused to it)");
   t.addReal ("noise.max_limb_loss", noise.max_limb_loss, 0.0, 1.0, "",
              "a move is refused when it gives the body more than this share of the limb (a "
              "ball grown into its body excepted)");
-  t.addReal ("noise.elongation", noise.elongation, 1.0, inf, "",
-             "a region is elongated when the root of the ratio of its two largest covariance "
-             "eigenvalues reaches this");
-  t.addReal ("noise.roundness", noise.roundness, 1.0, inf, "",
-             "an elongated region is round across: its middle covariance eigenvalue is at most "
-             "this many times its smallest");
-  t.addReal ("noise.min_boundary_share", noise.min_boundary_share, 0.0, 1.0, "",
-             "parts sharing less than this share of the smaller one's boundary arcs only touch")
-      .exclusive (false, true);
-  t.addReal ("noise.sibling_share", noise.sibling_share, 0.0, 1.0, "",
-             "two elongated parts that each share this much of their boundary with a common "
-             "third part are siblings on a body and stay apart");
 
   t.addInteger ("resolution.max_points", resolution.max_points, 1000, 2000000000, "points",
                 "most points segmented: a larger cloud is segmented on an even sample of this "

@@ -56,7 +56,7 @@ SdauOptions::table ()
   t.addReal ("merging.limb_window", limb_window, 0, inf, "spacings", "heavy noise: limb boundaries where the cross-section widens; 0 off");
   t.addReal ("merging.min_part", min_part, 0, 1, "", "parts below this fraction of the points are merged (< 1)");
   t.addBoolean ("normals.orient", orient, "orient the normals; false trusts the given normals as outward");
-  t.addInteger ("noise.noise_neighbours", noise_neighbours, 0, 1000, "", "heavy noise: fits use this * (k + 1) neighbours; <= 1 off");
+  t.addInteger ("noise.noise_neighbours", noise_neighbours, 0, 1000, "", "with adaptive_scale false, under heavy noise: fits use this * (k + 1) neighbours; <= 1 off");
   t.addBoolean ("noise.adaptive_scale", adaptive_scale, "the fits grow with the estimated noise sigma (false: fixed fits, wide under heavy noise)");
   t.addInteger ("run.threads", threads, 0, 4096, "", "threads of the per-point steps; 0 automatic");
   return t;

@@ -138,7 +138,7 @@ TEST (SDAUParameters, PrintoutReadsBackExactly)
   a.markers.contour_radius = 0.1 + 0.2;
   a.markers.marker_source = pcl::SDAUParameters::MarkerSource::CONTOUR;
   a.markers.core_marker = false;
-  a.noise.axis_rings = 7;
+  a.noise.measured_rings = 7;
   a.run.threads = 0;
   std::stringstream text (printed (a, true));
   pcl::SDAUParameters b;

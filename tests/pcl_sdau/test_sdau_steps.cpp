@@ -33,17 +33,16 @@ using namespace pcl::sdau::detail;
 
 namespace
 {
-// refineLimbBoundaries with the noise group's defaults but the limb window, the elongated
-// parts and, when given, the shape's extremities.
+// refineLimbBoundaries with the noise group's defaults but the limb window and, when given,
+// the shape's extremities.
 LimbBoundaryStats
 refine (const pcl::PointCloud<pcl::PointXYZ>& points, const pcl::decomp::CsrGraph& graph,
         double spacing, double window, std::vector<int>& labels,
-        const std::vector<char>& elongated = {}, const pcl::Indices* extremities = nullptr)
+        const pcl::Indices* extremities = nullptr)
 {
   pcl::SDAUParameters::Noise noise;
   noise.limb_window = window;
   LimbContext context;
-  context.elongated = elongated;
   if (extremities)
   {
     context.extremities = *extremities;
@@ -52,20 +51,16 @@ refine (const pcl::PointCloud<pcl::PointXYZ>& points, const pcl::decomp::CsrGrap
   return refineLimbBoundaries (points, graph, spacing, noise, labels, context);
 }
 
-// mergeNonConcaveRegions with a sibling share of 0.1 and the limbs and bodies given.
+// mergeNonConcaveRegions with the bodies of limbs given.
 int
 mergeNonConcave (const pcl::decomp::CsrGraph& graph, const std::vector<char>& concave,
                  double max_fraction, std::size_t min_arcs, std::vector<int>& labels,
-                 double min_share = 0.0, const std::vector<char>& limbs = {},
                  const std::vector<int>& body_of = {})
 {
   ConcaveMergeCriteria criteria;
   criteria.max_concave_fraction = max_fraction;
   criteria.min_arcs = min_arcs;
-  criteria.min_boundary_share = min_share;
-  criteria.sibling_share = 0.1;
   LimbContext context;
-  context.elongated = limbs;
   context.body_of = body_of;
   return mergeNonConcaveRegions (graph, concave, criteria, context, labels);
 }
@@ -810,7 +805,7 @@ tenPerRegion (int n)
 TEST (SDAUSteps, MergingSkipsPairsThatOnlyTouch)
 {
   // Regions 0..9, 10..19, 20..29 on a chain with wide, concave boundaries between neighbours
-  // and one non-concave arc from region 0 to region 2: a touch, 1 of the 4 boundary arcs.
+  // and one non-concave arc from region 0 to region 2: a touch, below 2 arcs.
   std::vector<pcl::decomp::WeightedArc> arcs;
   for (int i = 0; i + 1 < 30; ++i)
     arcs.push_back ({i, i + 1, 1.0});
@@ -828,7 +823,7 @@ TEST (SDAUSteps, MergingSkipsPairsThatOnlyTouch)
   EXPECT_EQ (mergeNonConcave (graph, concave, 0.55, 1, touching), 2);
   EXPECT_EQ (touching[0], touching[29]);
   std::vector<int> kept = labels;
-  EXPECT_EQ (mergeNonConcave (graph, concave, 0.55, 1, kept, 0.5), 3);
+  EXPECT_EQ (mergeNonConcave (graph, concave, 0.55, 2, kept), 3);
 }
 
 TEST (SDAUSteps, LayerThicknessMeasuresTheNoise)
@@ -852,13 +847,12 @@ TEST (SDAUSteps, LayerThicknessMeasuresTheNoise)
   }
 }
 
-TEST (SDAUSteps, SiblingLimbsAndConfirmedLimbsAreNotMerged)
+TEST (SDAUSteps, ConfirmedLimbsAreNotMergedIntoTheirBody)
 {
   // A body (nodes 0..9) and two limbs (10..19, 20..29), each a chain joined to the body by a
   // concave boundary of 3 arcs (a part boundary), the limbs joined to each other by a flat
-  // boundary of 3 arcs (two legs touching): the limbs merge, unless both are elongated
-  // siblings on the body. A flat body-limb boundary merges, unless the limb was confirmed
-  // on that body (refineLimbBoundaries' body_of).
+  // boundary of 3 arcs: the limbs merge. A flat body-limb boundary merges, unless the limb
+  // was confirmed on that body (refineLimbBoundaries' body_of).
   std::vector<pcl::decomp::WeightedArc> arcs;
   for (int i = 0; i < 30; ++i)
     if (i % 10 != 9)
@@ -877,32 +871,15 @@ TEST (SDAUSteps, SiblingLimbsAndConfirmedLimbsAreNotMerged)
   std::vector<int> merged = labels;
   EXPECT_EQ (mergeNonConcave (graph, concave, 0.55, 1, merged), 2);
   EXPECT_EQ (merged[10], merged[20]);
-  const std::vector<char> limbs{0, 1, 1};
-  std::vector<int> apart = labels;
-  EXPECT_EQ (mergeNonConcave (graph, concave, 0.55, 1, apart, 0.0, limbs), 3);
 
   std::vector<char> flat (30, 0);
   std::vector<int> all = labels;
   EXPECT_EQ (mergeNonConcave (graph, flat, 0.55, 1, all), 1);
   const std::vector<int> body_of{-1, 0, -1};
   std::vector<int> confirmed = labels;
-  EXPECT_EQ (mergeNonConcave (graph, flat, 0.55, 1, confirmed, 0.0, {}, body_of),
-             2);
+  EXPECT_EQ (mergeNonConcave (graph, flat, 0.55, 1, confirmed, body_of), 2);
   EXPECT_NE (confirmed[0], confirmed[10]);
   EXPECT_EQ (confirmed[0], confirmed[20]);
-}
-
-TEST (SDAUSteps, ElongatedRegionsAreLongerThanTwiceTheirWidth)
-{
-  const auto shape = sdau_test::sampleUnion (
-      {sdau_test::Part::box ({0, 0, 0}, {1.0, 0.8, 0.05}),
-       sdau_test::Part::capsule ({0, 0, -0.05}, {0, 0, -1.0}, 0.1),
-       sdau_test::Part::capsule ({1.0, 0, 0.3}, {1.0, 0, 0.3}, 0.3),
-       sdau_test::Part::box ({-1.6, 0, 0}, {0.6, 0.15, 0.05})},
-      8000, 4);
-  const std::vector<char> elongated = elongatedRegions (*shape.cloud, shape.labels, 2.0, 3.0);
-  // plate, leg, ball, and a strip: long but flat (a table top's corner piece under noise)
-  EXPECT_EQ (elongated, (std::vector<char>{0, 1, 0, 0}));
 }
 
 namespace
@@ -993,81 +970,26 @@ TEST (SDAUSteps, LimbBoundariesGiveBackTheBodyButNoOtherLimb)
 {
   // A leg that took the lower half of the torso's right side (740 points, reaching half a
   // leg beyond the crotch) gives it back when the shape's extremities show that no other
-  // limb is in it; without them the move is refused. Two legs in one part keep it: the
-  // other foot lies far beyond the first one's boundary.
+  // limb is in it. Two legs in one part keep it: the move would give the body the other
+  // foot while part of the fused limb lies beyond the walk.
   const auto shape = torsoHeadLegs ();
   const Graph g = graphOf (shape);
   const pcl::Indices feet = feetOf (shape);
   const double truth = double (partSizes (shape.labels, 4)[3]);
-  for (const bool with_feet : {false, true})
-  {
-    std::vector<int> labels = shape.labels;
-    for (std::size_t i = 0; i < labels.size (); ++i)
-      if (labels[i] == 0 && (*shape.cloud)[i].z < 0.4f && (*shape.cloud)[i].x > 0.0f)
-        labels[i] = 3;
-    const auto before = partSizes (labels, 4)[3];
-    ASSERT_GT (double (before), 1.5 * truth);
-    const std::vector<char> elongated = elongatedRegions (*shape.cloud, labels, 2.0, 3.0);
-    refine (*shape.cloud, g.graph, g.spacing, 30.0, labels, elongated, with_feet ? &feet : nullptr);
-    if (with_feet)
-      EXPECT_NEAR (double (partSizes (labels, 4)[3]), truth, 0.05 * truth);
-    else
-      EXPECT_EQ (partSizes (labels, 4)[3], before);
-  }
+  std::vector<int> labels = shape.labels;
+  for (std::size_t i = 0; i < labels.size (); ++i)
+    if (labels[i] == 0 && (*shape.cloud)[i].z < 0.4f && (*shape.cloud)[i].x > 0.0f)
+      labels[i] = 3;
+  ASSERT_GT (double (partSizes (labels, 4)[3]), 1.5 * truth);
+  refine (*shape.cloud, g.graph, g.spacing, 30.0, labels, &feet);
+  EXPECT_NEAR (double (partSizes (labels, 4)[3]), truth, 0.05 * truth);
   std::vector<int> fused = shape.labels;
   for (auto& l : fused)
     if (l == 3)
       l = 2;
-  const std::vector<char> elongated = elongatedRegions (*shape.cloud, fused, 2.0, 3.0);
   const auto legs = partSizes (fused, 4)[2];
-  refine (*shape.cloud, g.graph, g.spacing, 30.0, fused, elongated, &feet);
+  refine (*shape.cloud, g.graph, g.spacing, 30.0, fused, &feet);
   EXPECT_EQ (partSizes (fused, 4)[2], legs);
-}
-
-TEST (SDAUSteps, LimbBoundariesOfLegsThatTouch)
-{
-  // Both legs took the torso's points next to the crotch (|x| < 0.06, z < 0.05), so they
-  // touch along x = 0: an elongated part's arcs to another elongated part do not count
-  // against its body, and both legs give the points back.
-  const auto shape = torsoHeadLegs ();
-  const Graph g = graphOf (shape);
-  for (const bool with_hint : {false, true})
-  {
-    std::vector<int> labels = shape.labels;
-    for (std::size_t i = 0; i < labels.size (); ++i)
-    {
-      const Eigen::Vector3f p = (*shape.cloud)[i].getVector3fMap ();
-      if (labels[i] == 0 && std::abs (p.x ()) < 0.06f && p.z () < 0.05f)
-        labels[i] = p.x () < 0.0f ? 2 : 3;
-    }
-    const std::vector<char> elongated = elongatedRegions (*shape.cloud, labels, 2.0, 3.0);
-    refine (*shape.cloud, g.graph, g.spacing, 30.0, labels, with_hint ? elongated : std::vector<char> ());
-    const auto truth = partSizes (shape.labels, 4), found = partSizes (labels, 4);
-    if (!with_hint)
-    {
-      for (int leg = 2; leg < 4; ++leg) // no limb: 90 % of the legs' boundaries is not with the torso
-        EXPECT_GT (double (found[leg]), 1.04 * double (truth[leg]));
-      continue;
-    }
-    // Most given points are back in the torso (94 of 128), and each leg is its true part
-    // but for a few percent of it (the boundary's ragged edge under the noise).
-    std::size_t given = 0, back = 0;
-    std::vector<std::size_t> wrong (4, 0);
-    for (std::size_t i = 0; i < labels.size (); ++i)
-    {
-      const Eigen::Vector3f p = (*shape.cloud)[i].getVector3fMap ();
-      if (shape.labels[i] == 0 && std::abs (p.x ()) < 0.06f && p.z () < 0.05f)
-      {
-        ++given;
-        back += labels[i] == 0;
-      }
-      for (int leg = 2; leg < 4; ++leg)
-        wrong[leg] += (labels[i] == leg) != (shape.labels[i] == leg);
-    }
-    EXPECT_GT (double (back), 0.66 * double (given));
-    for (int leg = 2; leg < 4; ++leg)
-      EXPECT_LT (double (wrong[leg]), 0.06 * double (truth[leg])) << "leg " << leg;
-  }
 }
 
 TEST (SDAUSteps, LimbBoundariesFollowAnObliqueJunction)
@@ -1082,8 +1004,7 @@ TEST (SDAUSteps, LimbBoundariesFollowAnObliqueJunction)
     GTEST_SKIP () << "no generated humanoid in " << SHAPE_DECOMP_SAMPLES_DIR;
   const Graph g = graphOf (shape);
   std::vector<int> labels = shape.labels;
-  const std::vector<char> elongated = elongatedRegions (*shape.cloud, labels, 2.0, 3.0);
-  refine (*shape.cloud, g.graph, g.spacing, 30.0, labels, elongated);
+  refine (*shape.cloud, g.graph, g.spacing, 30.0, labels);
   const auto truth = partSizes (shape.labels, 6);
   for (int arm = 2; arm < 4; ++arm)
   {

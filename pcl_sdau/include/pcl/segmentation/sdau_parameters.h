@@ -117,7 +117,7 @@ struct SDAUParameters
     /// largest k_p) it is off.
     double variation_threshold = 0.34;
     /// Sharp concave folds: an arc whose normals turn towards each other by more than this
-    /// makes its ends the deepest concave points (degrees); 0: off; off under heavy noise.
+    /// makes its ends the deepest concave points (degrees); 0: off; off under heavy noise (noise.drop_folds).
     double fold_angle = 40.0;
     /// The paper's growth, one seed at a time from the point of highest curvature within
     /// D_th of each marker whose V_kp is below k_th, with the hard stop and restarts
@@ -139,7 +139,8 @@ struct SDAUParameters
 
   /** \brief Noise: the estimate of sigma and the spacing apart, denoising by projection, the
     * noise-adaptive fit scale (all runs); and under heavy noise (median k_p above
-    * heavy_noise_level) wide fits, limb boundaries by cross-section, tips at the noise floor. */
+    * heavy_noise_level) the orientation's rise test, tips at the noise floor, limb boundaries by
+    * cross-section. */
   struct Noise
   {
     /// The noise estimate's neighbourhoods reach this many sigmas (sdau/detail/noise_estimation.h).
@@ -165,8 +166,16 @@ struct SDAUParameters
     double fit_growth_limit = 8.0;
     /// Median normal variation k_p above which the cloud is heavily noisy.
     double heavy_noise_level = 0.05;
-    /// Normals and cubic fit use this many times (k + 1) neighbours; <= 1: off.
+    /// Without adaptive_scale, under heavy noise: normals and cubic fit use this many times
+    /// (k + 1) neighbours; <= 1: off.
     int noise_neighbours = 8;
+    /// Heavy noise: the sharp concave folds (growing.fold_angle) are not used, since noise
+    /// folds normals everywhere.
+    bool drop_folds = true;
+    /// Heavy noise: a marker whose region stays below the smallest part, trapped by
+    /// noise-concave points around it, stands for the points within the wide fits' radius
+    /// and the growth runs again.
+    bool reseed_trapped = true;
     /// An arc rising along n_u by less than this compares n_u unmirrored (noise thicknesses).
     double rise_threshold = 4.0;
     /// Geodesic tips need this persistence, and a contour marker in a tip's cap within it is
@@ -220,23 +229,9 @@ struct SDAUParameters
     /// A point is held by the tube when its averaged distance from the axis is at most this
     /// many times the tube's median.
     double tube_hold = 1.1;
-    /// A move is refused when the limb keeps an extremity this fraction of its length beyond
-    /// the new boundary (another limb fused to it).
-    double far_extremity = 0.5;
     /// A move is refused when it gives the body more than this share of the limb (a ball
     /// grown into its body excepted).
     double max_limb_loss = 0.5;
-    /// A region is elongated when the root of the ratio of its two largest covariance
-    /// eigenvalues reaches this.
-    double elongation = 2.0;
-    /// An elongated region is round across: its middle eigenvalue is at most this many times
-    /// its smallest.
-    double roundness = 3.0;
-    /// Parts sharing less than this share of the smaller one's boundary arcs only touch.
-    double min_boundary_share = 0.1;
-    /// Two elongated parts that each share this much of their boundary with a common third
-    /// part are siblings on a body and stay apart.
-    double sibling_share = 0.1;
   } noise;
 
   /** \brief Multi-resolution: clouds of more points are segmented on an even sample of them

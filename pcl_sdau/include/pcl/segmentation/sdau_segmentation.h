@@ -51,9 +51,9 @@ namespace pcl
   *    band of the cubic fit;
   *  - under heavy noise a limb's boundary moves to where its cross-section widens into
   *    the body (setLimbWindowFactor, sdau/detail/limb_boundaries.h): noise blurs the crease;
-  *    such a limb is not merged into its body, two elongated regions on one body (legs
-  *    touching through the noise) stay apart, and spurious tips and trapped markers are
-  *    handled at the measured noise thickness (sdau/detail/heavy_noise.h);
+  *    such a limb is not merged into its body, the orientation's rise test and the tips'
+  *    persistence work at the measured noise thickness and trapped markers are reseeded
+  *    (sdau/detail/heavy_noise.h);
   *  - the noise sigma and the noise-free spacing are estimated apart (getNoiseEstimate,
   *    sdau/detail/noise_estimation.h); denoising by projection (setProjectionRadius) and a
   *    noise-adaptive fit scale (setAdaptiveNoiseScale, on by default: the normals and cubic

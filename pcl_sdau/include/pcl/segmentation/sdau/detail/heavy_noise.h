@@ -110,21 +110,6 @@ reseedTrappedMarkers (const pcl::decomp::CsrGraph& graph, const pcl::Indices& ma
                       const std::vector<int>& labels, std::size_t min_size, double radius,
                       std::vector<float>& cost);
 
-/** \brief Regions longer than wide and round across: the root of the ratio of the two
-  * largest eigenvalues of a region's point covariance is at least min_ratio, and the middle
-  * eigenvalue is at most max_roundness times the smallest (a leg or an arm; a table top's
-  * corner, a strip of the top or a head are not). O(n).
-  * \param[in] points the cloud
-  * \param[in] labels region per point, 0..k-1
-  * \param[in] min_ratio smallest length-to-width ratio (noise.elongation)
-  * \param[in] max_roundness largest ratio of the middle to the smallest eigenvalue
-  *            (noise.roundness)
-  * \return per region, 1 when elongated
-  */
-std::vector<char>
-elongatedRegions (const pcl::PointCloud<pcl::PointXYZ>& points, const std::vector<int>& labels,
-                  double min_ratio, double max_roundness);
-
 } // namespace detail
 } // namespace sdau
 } // namespace pcl

@@ -29,7 +29,6 @@ struct LimbBoundaryStats
   * passed from one step to the next. */
 struct LimbContext
 {
-  std::vector<char> elongated;    ///< 1 for elongated parts (elongatedRegions); empty: none
   std::vector<int> body_of;       ///< the body a limb widens into, -1: none (refineLimbBoundaries)
   pcl::Indices extremities;       ///< the shape's extremities (geodesic tips)
   bool extremities_known = false; ///< false: every part is taken to hold one beyond its walk
@@ -55,20 +54,20 @@ struct LimbContext
   * widest one within the walk.
   *
   * A limb is a part sharing at least noise.body_share of its boundary arcs with one
-  * neighbour, its body (arcs between two elongated parts do not count: noise lets two legs
-  * touch at the crotch). A tube's rings' point counts vary within noise.count_variation (no
+  * neighbour, its body. A tube's rings' point counts vary within noise.count_variation (no
   * cone, no ball seen from its pole) and it is, up to where it widens, at least
   * noise.tube_aspect ring radii long (its radius is taken past the tip's cap, over
   * noise.measured_rings rings at least). A move may give at most noise.max_limb_loss of the
-  * part to the body, and no extremity lying far beyond the new boundary (that is another limb
-  * fused to this one). Both parts are kept connected.
+  * part to the body, and none that leaves part of the limb beyond the walk while giving the
+  * body an extremity (that is another limb fused to this one). Both parts are kept
+  * connected.
   * O(sum over limbs of (limb + window area) (log n + k)): two Dijkstra searches per limb.
   * \param[in] points the points of the graph's nodes
   * \param[in] graph the kNN graph (weights: distances)
   * \param[in] spacing the mean point spacing (ring width and window unit)
   * \param[in] parameters the noise group (limb_window > 0, or nothing is done)
   * \param[in,out] labels one label per point, >= 0
-  * \param[in,out] context reads the elongated parts and the extremities; body_of becomes, per
+  * \param[in,out] context reads the extremities; body_of becomes, per
   *                label, the body of a limb whose cross-section was found to widen into it
   *                (moved or not), -1 for the other labels
   */

@@ -22,12 +22,6 @@ struct ConcaveMergeCriteria
 {
   double max_concave_fraction = 0.0; ///< merge while the concave share is below this; 0: never
   std::size_t min_arcs = 0;          ///< pairs sharing fewer arcs only touch
-  /// pairs sharing less than this share of the smaller region's boundary only touch (0: no
-  /// test)
-  double min_boundary_share = 0.0;
-  /// two limbs that both share this share of their boundary with a common third region are
-  /// siblings on a body
-  double sibling_share = 0.0;
 };
 
 /** \brief Merge regions whose shared boundary is not concave (beyond the paper).
@@ -39,16 +33,12 @@ struct ConcaveMergeCriteria
   * fraction is below criteria.max_concave_fraction (statistics of merged pairs add up;
   * pcl::decomp::greedyMerge over pcl::decomp::RegionAdjacency). Pairs sharing fewer than
   * criteria.min_arcs arcs are left alone: they touch at a point, not along a boundary.
-  * Under heavy noise the arcs are long and noise bridges narrow gaps, so a point contact
-  * brings dozens of arcs; criteria.min_boundary_share > 0 also leaves alone the pairs whose
-  * shared arcs are below that share of the smaller region's boundary arcs (all its arcs to
-  * other regions). Two elongated regions (limbs.elongated) that are siblings on a body (like
-  * two legs touching at the crotch) are not merged, and a limb is never merged with its body
-  * (limbs.body_of); a merged region is a limb when either of its two was.
+  * A limb is never merged with its body (limbs.body_of); a merged region keeps the body of
+  * either of its two.
   * \param[in] graph neighbourhood graph
   * \param[in] concave per node, 1 for concave points (minimaRuleBoundary)
   * \param[in] criteria the thresholds
-  * \param[in] limbs the elongated regions and the bodies of limbs, per region (labels after
+  * \param[in] limbs the bodies of limbs, per region (labels after
   *            pcl::decomp::compactLabels); empty: none
   * \param[in,out] labels region per node (>= 0); renumbered 0..k-1 by first appearance
   * \return the number of regions after merging
@@ -71,11 +61,10 @@ mergeSmallRegions (const pcl::decomp::CsrGraph& graph, std::size_t min_size,
                    std::vector<int>& labels);
 
 /** \brief The merging of SDAUSegmentation after the growth: small regions first; under heavy
-  * noise, the limb boundaries (limb_boundaries.h; the elongated regions tell it which
-  * touching neighbours are other limbs, the geodesic tips which moves would give another limb
-  * away); the non-concave boundaries (a limb whose cross-section widens into its body is
-  * never merged into it, and two elongated regions on one body stay apart: under noise the
-  * concave fraction of their boundary cannot tell them from boundaries that must merge);
+  * noise, the limb boundaries (limb_boundaries.h; the geodesic tips tell it which moves
+  * would give another limb away); the non-concave boundaries (a limb whose cross-section
+  * widens into its body is never merged into it: under noise the concave fraction of their
+  * boundary cannot tell it from boundaries that must merge);
   * small regions again; and under heavy noise the boundaries of the limbs that merging made
   * (pieces of one limb), then small regions once more.
   * \param[in] points the cloud
