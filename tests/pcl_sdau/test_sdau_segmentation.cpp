@@ -350,10 +350,9 @@ partsFound (const std::vector<int>& found, const std::vector<int>& truth)
 
 // Shapes built from parts, at the noise levels the heavy-noise path is for (sigma 0.5 % and
 // 1 % of the diagonal, about half to one point spacing), on eight samplings each: every true
-// part is found as a part of its own (IoU >= 0.8), whatever the sampling. The default (the
-// adaptive scale) holds it for the star; the table's thin top splits at 0.5 % under it
-// (docs/BENCHMARKS.md, "The adaptive scale as the default"), so the table is checked on the
-// fixed-scale path, which keeps it.
+// part is found as a part of its own (IoU >= 0.8), whatever the sampling. The star holds it
+// on the default (the adaptive scale) and on the fixed scale; the table's thin top splits at
+// 0.5 % under the default (docs/BENCHMARKS.md, "The adaptive scale as the default").
 void
 expectEveryPartUnderHeavyNoise (const char* name, const std::vector<sdau_test::Part>& parts,
                                 bool adaptive)
