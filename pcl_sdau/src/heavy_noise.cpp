@@ -6,8 +6,6 @@
 #include <pcl/decomp/dijkstra.h>
 #include <pcl/search/kdtree.h>
 
-#include <Eigen/Eigenvalues>
-
 #include <algorithm>
 #include <cmath>
 

@@ -117,7 +117,8 @@ struct SDAUParameters
     /// largest k_p) it is off.
     double variation_threshold = 0.34;
     /// Sharp concave folds: an arc whose normals turn towards each other by more than this
-    /// makes its ends the deepest concave points (degrees); 0: off; off under heavy noise (noise.drop_folds).
+    /// makes its ends the deepest concave points (degrees); 0: off; off under heavy noise
+    /// (noise.drop_folds).
     double fold_angle = 40.0;
     /// The paper's growth, one seed at a time from the point of highest curvature within
     /// D_th of each marker whose V_kp is below k_th, with the hard stop and restarts
